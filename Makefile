@@ -1,0 +1,69 @@
+# Shadelab: every set-up step on a fresh Debian 12 machine lives here.
+#   make run    install what is missing, build, open the editor
+#   make test   install what is missing, build release and ASan+UBSan, run every test
+SHELL := /bin/bash
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+JOBS ?= $(shell nproc)
+
+# Debian packages the build and the tests need.
+PACKAGES := build-essential cmake ninja-build pkg-config git \
+  libglm-dev nlohmann-json3-dev libopenimageio-dev openimageio-tools libcli11-dev libfmt-dev \
+  libtinygltf-dev libtinyobjloader-dev libimgui-dev libglfw3-dev libgl-dev fonts-dejavu-core \
+  libgtest-dev libgmock-dev libbenchmark-dev
+TEST_PACKAGES := xvfb xauth xdotool imagemagick clang libclang-rt-14-dev
+# Node.js runs the independent checkers (Ajv, the Khronos glTF validator); take
+# Debian's only where the machine has no node of its own.
+NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
+
+.PHONY: all deps test-deps build run test test-release test-asan tsan debug clean
+
+all: build
+
+# Installs only what dpkg does not already list as installed (idempotent).
+define apt_install
+	@missing=""; for p in $(1); do \
+	  dpkg-query -W -f='$${Status}\n' "$$p" 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing:$$missing"; \
+	  $(SUDO) apt-get update -qq && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+endef
+
+deps:
+	$(call apt_install,$(PACKAGES))
+
+test-deps: deps
+	$(call apt_install,$(TEST_PACKAGES) $(NODE_PACKAGES))
+
+build/%/build.ninja: CMakeLists.txt CMakePresets.json
+	cmake --preset $* > /dev/null
+
+build: deps build/release/build.ninja
+	cmake --build --preset release -j $(JOBS)
+
+run: build
+	./build/release/editor/shadelab
+
+test: test-deps
+	$(MAKE) --no-print-directory test-release
+	$(MAKE) --no-print-directory test-asan
+
+test-release: build/release/build.ninja
+	cmake --build --preset release -j $(JOBS)
+	ctest --preset release -j $(JOBS)
+
+test-asan: build/asan/build.ninja
+	cmake --build --preset asan -j $(JOBS)
+	ctest --preset asan -j $(JOBS)
+
+tsan: test-deps build/tsan/build.ninja
+	cmake --build --preset tsan -j $(JOBS)
+	ctest --preset tsan -j $(JOBS)
+
+debug: deps build/debug/build.ninja
+	cmake --build --preset debug -j $(JOBS)
+
+clean:
+	rm -rf build

@@ -1,0 +1,9 @@
+# The model and everything that computes. Links no GUI library.
+file(GLOB SHADELAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(shadelab_core STATIC ${SHADELAB_CORE_SOURCES})
+target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(shadelab_core PUBLIC SHADELAB_VERSION="${PROJECT_VERSION}"
+                           SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(shadelab_core
+  PUBLIC glm::glm Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)

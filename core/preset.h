@@ -1,0 +1,53 @@
+// Presets: what users keep. Format version 1 (docs/model.md, docs/presets.md).
+#pragma once
+
+#include "core/model.h"
+
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace shadelab {
+
+inline constexpr int kPresetFormatVersion = 1;
+
+struct Preset {
+    std::string name;
+    std::string description;
+    std::optional<Material> material;  // a preset may hold a material, a scene, or both
+    std::optional<Scene> scene;
+    // Fields this version does not know, kept so that a round trip loses
+    // nothing: JSON pointer (e.g. "/scene/render/tonemap") -> the value as JSON text.
+    std::vector<std::pair<std::string, std::string>> unknown_fields;
+};
+
+// A preset that cannot be read. what() is "<source>: <field path>: <reason>",
+// for example `gold.json: material.kd[1]: expected a number in [0,1], got "x"`.
+class PresetError : public std::runtime_error {
+public:
+    PresetError(std::string source, std::string field, std::string reason);
+    const std::string& source() const { return source_; }
+    const std::string& field() const { return field_; }
+    const std::string& reason() const { return reason_; }
+
+private:
+    std::string source_, field_, reason_;
+};
+
+// Parses preset text. `source` names the file in messages. Problems that do
+// not stop the load (unknown fields) are appended to `warnings`.
+Preset parse_preset(std::string_view text, const std::string& source,
+                    std::vector<std::string>* warnings = nullptr);
+
+// Reads and parses a file; a missing or unreadable file is a PresetError too.
+Preset load_preset(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
+
+// The canonical text of a preset: 2-space indent, fixed key order, numbers
+// that read back bit-identical, a final newline.
+std::string format_preset(const Preset& preset);
+
+}  // namespace shadelab

@@ -1,0 +1,342 @@
+// The preset format, read and written. The only file that includes nlohmann/json.
+#include "core/preset.h"
+
+#include "core/enum_names.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace shadelab {
+
+using Json = nlohmann::ordered_json;
+
+PresetError::PresetError(std::string source, std::string field, std::string reason)
+    : std::runtime_error(source + ": " + (field.empty() ? "" : field + ": ") + reason),
+      source_(std::move(source)), field_(std::move(field)), reason_(std::move(reason)) {}
+
+namespace {
+
+// A short rendering of an offending value for error messages.
+std::string shown(const Json& value) {
+    std::string text = value.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return text;
+}
+
+// A key as a JSON pointer reference token (RFC 6901): ~ is ~0 and / is ~1.
+std::string pointer_token(const std::string& key) {
+    std::string token;
+    for (char c : key) {
+        if (c == '~') token += "~0";
+        else if (c == '/') token += "~1";
+        else token += c;
+    }
+    return token;
+}
+
+// Walks a JSON document, knowing where it is, so every error names its field.
+class Reader {
+public:
+    Reader(const std::string& source, std::vector<std::string>* warnings, Preset& preset)
+        : source_(source), warnings_(warnings), preset_(preset) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
+        throw PresetError(source_, path, reason);
+    }
+
+    // Checks that `object` is an object whose keys are all in `known`; keeps the others.
+    void expect_object(const Json& object, const std::string& path, const std::string& pointer,
+                       std::initializer_list<std::string_view> known) {
+        if (!object.is_object()) fail(path, "expected an object, got " + shown(object));
+        for (const auto& [key, value] : object.items()) {
+            if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+            const std::string field = path.empty() ? key : path + "." + key;
+            preset_.unknown_fields.emplace_back(pointer + "/" + pointer_token(key), value.dump());
+            if (warnings_) warnings_->push_back(source_ + ": " + field + ": unknown field, kept as it is");
+        }
+    }
+
+    double number(const Json& value, const std::string& path, double lo, double hi, bool lo_open,
+                  const std::string& range) const {
+        if (!value.is_number()) fail(path, "expected a number " + range + ", got " + shown(value));
+        const double x = value.get<double>();
+        if (!std::isfinite(x) || x < lo || x > hi || (lo_open && x == lo))
+            fail(path, "expected a number " + range + ", got " + shown(value));
+        return x;
+    }
+
+    int integer(const Json& value, const std::string& path, int lo, int hi) const {
+        const std::string range = "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        if (!value.is_number_integer() && !(value.is_number_float() && std::floor(value.get<double>()) == value.get<double>()))
+            fail(path, "expected an integer " + range + ", got " + shown(value));
+        const double x = value.get<double>();
+        if (!(x >= lo && x <= hi)) fail(path, "expected an integer " + range + ", got " + shown(value));
+        return static_cast<int>(x);
+    }
+
+    // Three numbers; `lo`/`hi` bound each channel.
+    glm::dvec3 vec3(const Json& value, const std::string& path, double lo, double hi, const std::string& range) const {
+        if (!value.is_array() || value.size() != 3)
+            fail(path, "expected an array of 3 numbers " + range + ", got " + shown(value));
+        glm::dvec3 v;
+        for (int i = 0; i < 3; ++i) v[i] = number(value[i], path + "[" + std::to_string(i) + "]", lo, hi, false, range);
+        return v;
+    }
+
+    glm::dvec3 finite_vec3(const Json& value, const std::string& path) const {
+        const double big = std::numeric_limits<double>::max();
+        return vec3(value, path, -big, big, "(finite)");
+    }
+
+    bool boolean(const Json& value, const std::string& path) const {
+        if (!value.is_boolean()) fail(path, "expected true or false, got " + shown(value));
+        return value.get<bool>();
+    }
+
+    std::string string(const Json& value, const std::string& path) const {
+        if (!value.is_string()) fail(path, "expected a string, got " + shown(value));
+        return value.get<std::string>();
+    }
+
+    template <class E>
+    E enumeration(const Json& value, const std::string& path) const {
+        std::string choices;
+        for (const auto& [v, name] : EnumNames<E>::table) choices += (choices.empty() ? "\"" : ", \"") + std::string(name) + "\"";
+        if (value.is_string())
+            if (auto e = parse_enum<E>(value.get<std::string>())) return *e;
+        fail(path, "expected one of " + choices + ", got " + shown(value));
+    }
+
+private:
+    const std::string& source_;
+    std::vector<std::string>* warnings_;
+    Preset& preset_;
+};
+
+// Calls read(value) if `object` has `key`.
+template <class F>
+void optional_field(const Json& object, const char* key, F&& read) {
+    if (auto it = object.find(key); it != object.end()) read(*it);
+}
+
+Material read_material(Reader& r, const Json& j) {
+    r.expect_object(j, "material", "/material", {"ka", "kd", "ks", "shininess"});
+    Material m;
+    const std::string unit = "in [0,1]";
+    optional_field(j, "ka", [&](const Json& v) { m.ka = r.vec3(v, "material.ka", 0, 1, unit); });
+    optional_field(j, "kd", [&](const Json& v) { m.kd = r.vec3(v, "material.kd", 0, 1, unit); });
+    optional_field(j, "ks", [&](const Json& v) { m.ks = r.vec3(v, "material.ks", 0, 1, unit); });
+    optional_field(j, "shininess", [&](const Json& v) {
+        m.shininess = r.number(v, "material.shininess", 0, 1e6, true, "in (0, 1000000]");
+    });
+    return m;
+}
+
+Light read_light(Reader& r, const Json& j, const std::string& path, const std::string& pointer) {
+    r.expect_object(j, path, pointer,
+                    {"type", "position", "direction", "diffuse", "specular", "attenuation", "intensity", "enabled"});
+    Light light;
+    auto type = j.find("type");
+    if (type == j.end()) r.fail(path + ".type", "required field missing (\"point\" or \"directional\")");
+    light.type = r.enumeration<LightType>(*type, path + ".type");
+    const double big = std::numeric_limits<double>::max();
+    optional_field(j, "position", [&](const Json& v) { light.position = r.finite_vec3(v, path + ".position"); });
+    optional_field(j, "direction", [&](const Json& v) {
+        light.direction = r.finite_vec3(v, path + ".direction");
+        if (light.direction == glm::dvec3(0.0)) r.fail(path + ".direction", "must not be [0, 0, 0]");
+    });
+    optional_field(j, "diffuse", [&](const Json& v) { light.diffuse = r.vec3(v, path + ".diffuse", 0, big, ">= 0"); });
+    optional_field(j, "specular", [&](const Json& v) { light.specular = r.vec3(v, path + ".specular", 0, big, ">= 0"); });
+    optional_field(j, "intensity", [&](const Json& v) { light.intensity = r.number(v, path + ".intensity", 0, big, false, ">= 0"); });
+    optional_field(j, "enabled", [&](const Json& v) { light.enabled = r.boolean(v, path + ".enabled"); });
+    optional_field(j, "attenuation", [&](const Json& a) {
+        const std::string apath = path + ".attenuation";
+        r.expect_object(a, apath, pointer + "/attenuation", {"c1", "c2", "c3"});
+        optional_field(a, "c1", [&](const Json& v) { light.attenuation.c1 = r.number(v, apath + ".c1", 0, big, false, ">= 0"); });
+        optional_field(a, "c2", [&](const Json& v) { light.attenuation.c2 = r.number(v, apath + ".c2", 0, big, false, ">= 0"); });
+        optional_field(a, "c3", [&](const Json& v) { light.attenuation.c3 = r.number(v, apath + ".c3", 0, big, false, ">= 0"); });
+    });
+    return light;
+}
+
+Scene read_scene(Reader& r, const Json& j) {
+    r.expect_object(j, "scene", "/scene", {"ambient", "lights", "camera", "mesh", "render"});
+    Scene scene;
+    const double big = std::numeric_limits<double>::max();
+    optional_field(j, "ambient", [&](const Json& v) { scene.ambient = r.vec3(v, "scene.ambient", 0, big, ">= 0"); });
+    optional_field(j, "lights", [&](const Json& v) {
+        if (!v.is_array()) r.fail("scene.lights", "expected an array of lights, got " + shown(v));
+        if (v.size() > static_cast<std::size_t>(kMaxLights))
+            r.fail("scene.lights", "at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(v.size()));
+        scene.lights.clear();
+        for (std::size_t i = 0; i < v.size(); ++i)
+            scene.lights.push_back(read_light(r, v[i], "scene.lights[" + std::to_string(i) + "]",
+                                              "/scene/lights/" + std::to_string(i)));
+    });
+    optional_field(j, "camera", [&](const Json& c) {
+        r.expect_object(c, "scene.camera", "/scene/camera", {"eye", "target", "up", "fov_y"});
+        Camera& cam = scene.camera;
+        optional_field(c, "eye", [&](const Json& v) { cam.eye = r.finite_vec3(v, "scene.camera.eye"); });
+        optional_field(c, "target", [&](const Json& v) { cam.target = r.finite_vec3(v, "scene.camera.target"); });
+        optional_field(c, "up", [&](const Json& v) {
+            cam.up = r.finite_vec3(v, "scene.camera.up");
+            if (cam.up == glm::dvec3(0.0)) r.fail("scene.camera.up", "must not be [0, 0, 0]");
+        });
+        optional_field(c, "fov_y", [&](const Json& v) {
+            cam.fov_y = r.number(v, "scene.camera.fov_y", 0, 179.9, true, "in (0, 179.9] degrees");
+        });
+        if (cam.eye == cam.target) r.fail("scene.camera.target", "must differ from scene.camera.eye");
+    });
+    optional_field(j, "mesh", [&](const Json& m) {
+        r.expect_object(m, "scene.mesh", "/scene/mesh", {"shape", "stacks", "slices"});
+        MeshSpec& mesh = scene.mesh;
+        optional_field(m, "shape", [&](const Json& v) { mesh.shape = r.enumeration<MeshShape>(v, "scene.mesh.shape"); });
+        // The fewest subdivisions that still make a closed shape.
+        const int min_stacks = mesh.shape == MeshShape::sphere ? 2 : mesh.shape == MeshShape::torus ? 3 : 1;
+        const int min_slices = mesh.shape == MeshShape::plane ? 1 : 3;
+        optional_field(m, "stacks", [&](const Json& v) { mesh.stacks = r.integer(v, "scene.mesh.stacks", min_stacks, kMaxTessellation); });
+        optional_field(m, "slices", [&](const Json& v) { mesh.slices = r.integer(v, "scene.mesh.slices", min_slices, kMaxTessellation); });
+    });
+    optional_field(j, "render", [&](const Json& s) {
+        r.expect_object(s, "scene.render", "/scene/render",
+                        {"width", "height", "background", "shading", "specular_model", "viewer", "overflow",
+                         "perspective_correct"});
+        RenderSettings& rs = scene.render;
+        optional_field(s, "width", [&](const Json& v) { rs.width = r.integer(v, "scene.render.width", 1, kMaxImageSide); });
+        optional_field(s, "height", [&](const Json& v) { rs.height = r.integer(v, "scene.render.height", 1, kMaxImageSide); });
+        optional_field(s, "background", [&](const Json& v) { rs.background = r.vec3(v, "scene.render.background", 0, 1, "in [0,1]"); });
+        optional_field(s, "shading", [&](const Json& v) { rs.shading = r.enumeration<Shading>(v, "scene.render.shading"); });
+        optional_field(s, "specular_model", [&](const Json& v) {
+            rs.specular_model = r.enumeration<SpecularModel>(v, "scene.render.specular_model");
+        });
+        optional_field(s, "viewer", [&](const Json& v) { rs.viewer = r.enumeration<Viewer>(v, "scene.render.viewer"); });
+        optional_field(s, "overflow", [&](const Json& v) { rs.overflow = r.enumeration<Overflow>(v, "scene.render.overflow"); });
+        optional_field(s, "perspective_correct", [&](const Json& v) {
+            rs.perspective_correct = r.boolean(v, "scene.render.perspective_correct");
+        });
+    });
+    return scene;
+}
+
+// "line L, column C" of a byte offset, for JSON syntax errors.
+std::string text_position(std::string_view text, std::size_t offset) {
+    offset = std::min(offset, text.size());
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < offset; ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+Json write_vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
+
+}  // namespace
+
+Preset parse_preset(std::string_view text, const std::string& source, std::vector<std::string>* warnings) {
+    Json root;
+    try {
+        root = Json::parse(text.begin(), text.end());
+    } catch (const Json::parse_error& e) {
+        // nlohmann's message is "[json.exception.parse_error.101] parse error at line 1, column 2:
+        // syntax error while parsing value - <reason>": keep only the reason.
+        std::string reason = e.what();
+        if (auto colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
+        if (auto dash = reason.find(" - "); dash != std::string::npos) reason = reason.substr(dash + 3);
+        throw PresetError(source, "", text_position(text, e.byte == 0 ? 0 : e.byte - 1) + ": invalid JSON: " + reason);
+    } catch (const Json::exception& e) {  // e.g. a number too large for a double
+        std::string reason = e.what();
+        if (auto bracket = reason.find("] "); bracket != std::string::npos) reason = reason.substr(bracket + 2);
+        throw PresetError(source, "", "invalid JSON: " + reason);
+    }
+    Preset preset;
+    std::vector<std::string> local_warnings;
+    Reader r(source, &local_warnings, preset);
+    r.expect_object(root, "", "", {"shadelab", "name", "description", "material", "scene"});
+    auto version = root.find("shadelab");
+    if (version == root.end()) r.fail("shadelab", "required field missing (the format version, 1)");
+    if (!version->is_number_integer() || version->get<double>() < 1)
+        r.fail("shadelab", "expected the format version 1, got " + shown(*version));
+    if (version->get<double>() > kPresetFormatVersion)
+        r.fail("shadelab", "format version " + shown(*version) + " is newer than this Shadelab reads (" +
+                               std::to_string(kPresetFormatVersion) + "); update Shadelab to open it");
+    optional_field(root, "name", [&](const Json& v) { preset.name = r.string(v, "name"); });
+    optional_field(root, "description", [&](const Json& v) { preset.description = r.string(v, "description"); });
+    optional_field(root, "material", [&](const Json& v) { preset.material = read_material(r, v); });
+    optional_field(root, "scene", [&](const Json& v) { preset.scene = read_scene(r, v); });
+    if (warnings) warnings->insert(warnings->end(), local_warnings.begin(), local_warnings.end());
+    return preset;
+}
+
+Preset load_preset(const std::filesystem::path& path, std::vector<std::string>* warnings) {
+    const std::string source = path.string();
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw PresetError(source, "", "is a directory, not a preset file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw PresetError(source, "", "cannot open the file (missing or unreadable)");
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (in.bad()) throw PresetError(source, "", "read error");
+    return parse_preset(text.str(), source, warnings);
+}
+
+std::string format_preset(const Preset& preset) {
+    Json root;
+    root["shadelab"] = kPresetFormatVersion;
+    if (!preset.name.empty()) root["name"] = preset.name;
+    if (!preset.description.empty()) root["description"] = preset.description;
+    if (preset.material) {
+        const Material& m = *preset.material;
+        root["material"] = {{"ka", write_vec3(m.ka)}, {"kd", write_vec3(m.kd)}, {"ks", write_vec3(m.ks)},
+                            {"shininess", m.shininess}};
+    }
+    if (preset.scene) {
+        const Scene& s = *preset.scene;
+        Json lights = Json::array();
+        for (const Light& l : s.lights) {
+            Json light;
+            light["type"] = std::string(enum_name(l.type));
+            if (l.type == LightType::point) light["position"] = write_vec3(l.position);
+            else light["direction"] = write_vec3(l.direction);
+            light["diffuse"] = write_vec3(l.diffuse);
+            light["specular"] = write_vec3(l.specular);
+            if (l.type == LightType::point)
+                light["attenuation"] = {{"c1", l.attenuation.c1}, {"c2", l.attenuation.c2}, {"c3", l.attenuation.c3}};
+            light["intensity"] = l.intensity;
+            light["enabled"] = l.enabled;
+            lights.push_back(light);
+        }
+        const Camera& c = s.camera;
+        const RenderSettings& r = s.render;
+        root["scene"] = {
+            {"ambient", write_vec3(s.ambient)},
+            {"lights", lights},
+            {"camera", {{"eye", write_vec3(c.eye)}, {"target", write_vec3(c.target)}, {"up", write_vec3(c.up)}, {"fov_y", c.fov_y}}},
+            {"mesh", {{"shape", std::string(enum_name(s.mesh.shape))}, {"stacks", s.mesh.stacks}, {"slices", s.mesh.slices}}},
+            {"render",
+             {{"width", r.width}, {"height", r.height}, {"background", write_vec3(r.background)},
+              {"shading", std::string(enum_name(r.shading))}, {"specular_model", std::string(enum_name(r.specular_model))},
+              {"viewer", std::string(enum_name(r.viewer))}, {"overflow", std::string(enum_name(r.overflow))},
+              {"perspective_correct", r.perspective_correct}}},
+        };
+    }
+    for (const auto& [pointer, value] : preset.unknown_fields) {
+        const Json::json_pointer where(pointer);
+        // Keep an unknown field only where its parent object still exists.
+        if (root.contains(where.parent_pointer()) && root[where.parent_pointer()].is_object())
+            root[where] = Json::parse(value);
+    }
+    return root.dump(2) + "\n";
+}
+
+}  // namespace shadelab

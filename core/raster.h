@@ -1,0 +1,82 @@
+// Triangle set-up and scan conversion: clipping, projection to pixels,
+// back-face culling, edge functions with a top-left fill rule.
+//
+// Vertices are snapped to 1/256 of a pixel and the edge functions are
+// evaluated exactly in 64-bit integers, so two triangles sharing an edge
+// never both cover, nor both miss, a pixel centre on it.
+#pragma once
+
+#include "core/camera.h"
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace shadelab {
+
+inline constexpr int kSubpixelBits = 8;
+inline constexpr std::int64_t kSubpixel = std::int64_t{1} << kSubpixelBits;
+
+// A clipped triangle in pixel space. Its vertices carry their barycentric
+// coordinates in the source mesh triangle, so every attribute is interpolated
+// from the source triangle's own vertices however the clipper cut it.
+struct ScreenTriangle {
+    std::int64_t x[3], y[3];   // fixed point, kSubpixelBits fractional bits, y down
+    float inv_w[3];            // 1 / w: interpolated linearly in screen space
+    glm::vec3 source_bary[3];  // barycentric coordinates within the source triangle
+    std::uint32_t source;      // index of the source triangle in the mesh
+    int x_min, y_min, x_max, y_max;  // pixel bounding box, inclusive, inside the viewport
+};
+
+// Clips the triangle (clip-space vertices, counter-clockwise when front-facing)
+// to the near plane and a guard band, culls it if it faces away, and appends
+// the resulting screen triangles (none, one or a small fan) to `out`.
+void setup_triangle(const glm::vec4 clip[3], std::uint32_t source, int width, int height,
+                    std::vector<ScreenTriangle>& out);
+
+// Screen-space barycentrics of a covered pixel centre.
+struct Coverage {
+    int x, y;
+    float l0, l1, l2;  // sum to 1
+};
+
+// Calls fragment(Coverage) for each pixel centre of rows [row_begin, row_end)
+// that the triangle covers under the top-left rule.
+template <class Fragment>
+void rasterize(const ScreenTriangle& t, int row_begin, int row_end, Fragment&& fragment) {
+    const int y0 = std::max(t.y_min, row_begin), y1 = std::min(t.y_max, row_end - 1);
+    if (y0 > y1) return;
+    // Edge i is opposite vertex i: from vertex i+1 to vertex i+2.
+    std::int64_t a[3], b[3], row_w[3];
+    const std::int64_t px0 = std::int64_t{t.x_min} * kSubpixel + kSubpixel / 2;
+    const std::int64_t py0 = std::int64_t{y0} * kSubpixel + kSubpixel / 2;
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, k = (i + 2) % 3;
+        a[i] = t.y[j] - t.y[k];
+        b[i] = t.x[k] - t.x[j];
+        // A pixel centre exactly on an edge belongs to the triangle only if the edge is top or left.
+        const bool top_left = a[i] > 0 || (a[i] == 0 && b[i] > 0);
+        row_w[i] = a[i] * (px0 - t.x[j]) + b[i] * (py0 - t.y[j]) - (top_left ? 0 : 1);
+    }
+    // Twice the triangle's area: edge 0's function at vertex 0.
+    const double area = static_cast<double>(a[0]) * (t.x[0] - t.x[1]) + static_cast<double>(b[0]) * (t.y[0] - t.y[1]);
+    const float inv = static_cast<float>(1.0 / area);
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t w0 = row_w[0], w1 = row_w[1], w2 = row_w[2];
+        for (int x = t.x_min; x <= t.x_max; ++x) {
+            if ((w0 | w1 | w2) >= 0) {
+                const float l1 = static_cast<float>(w1) * inv, l2 = static_cast<float>(w2) * inv;
+                fragment(Coverage{x, y, 1.0f - l1 - l2, l1, l2});
+            }
+            w0 += a[0] * kSubpixel;
+            w1 += a[1] * kSubpixel;
+            w2 += a[2] * kSubpixel;
+        }
+        for (int i = 0; i < 3; ++i) row_w[i] += b[i] * kSubpixel;
+    }
+}
+
+}  // namespace shadelab

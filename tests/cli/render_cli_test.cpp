@@ -1,0 +1,99 @@
+// The shadelab executable run as a user runs it: exit codes, messages, files.
+#include "cli/run.h"
+
+#include "core/image_io.h"
+#include "core/mesh.h"
+#include "core/preset.h"
+#include "core/renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace shadelab {
+namespace {
+
+TEST(RenderCommand, WritesThePngAFreshRenderProduces) {
+    TempDir dir;
+    const auto preset = dir.write("gold.json", R"({"shadelab": 1, "material": {"shininess": 20},
+        "scene": {"render": {"width": 40, "height": 30}}})");
+    const CommandResult r = run_shadelab({"render", preset, "-o", dir.path("gold.png")});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Image png = read_image(dir.path("gold.png"));
+    ASSERT_EQ(png.width, 40);
+    ASSERT_EQ(png.height, 30);
+    // The same frame rendered here through the library, quantised as round(255 I).
+    const Preset p = load_preset(preset);
+    Renderer renderer;
+    const Image expected = apply_overflow(renderer.render(*p.material, *p.scene, build_mesh(p.scene->mesh)), Overflow::clamp);
+    for (std::size_t i = 0; i < png.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) ASSERT_EQ(to_display_byte(png.pixels[i][c]), to_display_byte(expected.pixels[i][c]));
+}
+
+TEST(RenderCommand, OverridesAndStats) {
+    TempDir dir;
+    const auto preset = dir.write("p.json", R"({"shadelab": 1})");
+    const CommandResult r = run_shadelab({"render", preset, "-o", dir.path("p.png"), "--width", "64", "--height", "32",
+                                          "--shading", "gouraud", "--specular-model", "blinn-phong", "--viewer",
+                                          "infinite", "--overflow", "normalize", "--repeat", "3", "--stats"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("\"median_ms\": "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"triangles\": 9024, \"pixels\": 2048}"), std::string::npos) << r.out;  // 2*96*47
+    EXPECT_EQ(read_image(dir.path("p.png")).width, 64);
+}
+
+TEST(RenderCommand, NoArgumentsPrintsUsage) {
+    const CommandResult r = run_shadelab({});
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.out.find("render"), std::string::npos);
+}
+
+struct BadInput {
+    const char* text;
+    const char* message;
+};
+
+class RenderCommandErrors : public testing::TestWithParam<BadInput> {};
+
+TEST_P(RenderCommandErrors, ExitTwoWithTheExactMessageAndNoImage) {
+    TempDir dir;
+    const auto preset = dir.write("bad.json", GetParam().text);
+    const CommandResult r = run_shadelab({"render", preset, "-o", dir.path("out.png")});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, std::string("shadelab render: ") + preset + ": " + GetParam().message + "\n");
+    EXPECT_FALSE(std::filesystem::exists(dir.path("out.png")));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, RenderCommandErrors,
+    testing::Values(BadInput{R"({"shadelab": 1, "material": {"kd": [0.5, "x", 0.5]}})",
+                             R"(material.kd[1]: expected a number in [0,1], got "x")"},
+                    BadInput{R"({"shadelab": 1, "material": {"shininess": null}})",
+                             R"(material.shininess: expected a number in (0, 1000000], got null)"},
+                    BadInput{R"({"shadelab": 3})",
+                             R"(shadelab: format version 3 is newer than this Shadelab reads (1); update Shadelab to open it)"},
+                    BadInput{"not json", R"(line 1, column 2: invalid JSON: invalid literal; last read: 'no')"},
+                    BadInput{"", R"(line 1, column 1: invalid JSON: unexpected end of input; expected '[', '{', or a literal)"},
+                    BadInput{R"({"shadelab": 1, "scene": {"lights": [{"type": "point", "diffuse": [1, -1, 1]}]}})",
+                             R"(scene.lights[0].diffuse[1]: expected a number >= 0, got -1)"}));
+
+TEST(RenderCommand, UsageErrorsExitTwo) {
+    TempDir dir;
+    const auto preset = dir.write("p.json", R"({"shadelab": 1})");
+    EXPECT_EQ(run_shadelab({"render", preset}).exit_code, 2);  // no -o
+    EXPECT_EQ(run_shadelab({"render", dir.path("missing.json"), "-o", dir.path("x.png")}).exit_code, 2);
+    EXPECT_EQ(run_shadelab({"render", preset, "-o", dir.path("x.png"), "--shading", "smooth"}).exit_code, 2);
+    EXPECT_EQ(run_shadelab({"render", preset, "-o", dir.path("x.png"), "--width", "0"}).exit_code, 2);
+    EXPECT_EQ(run_shadelab({"no-such-command"}).exit_code, 2);
+}
+
+TEST(RenderCommand, UnwritableOutputExitsOneAndLeavesNothing) {
+    TempDir dir;
+    const auto preset = dir.write("p.json", R"({"shadelab": 1, "scene": {"render": {"width": 8, "height": 8}}})");
+    const CommandResult r = run_shadelab({"render", preset, "-o", "/nonexistent-dir/x.png"});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("/nonexistent-dir/x.png"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace shadelab

@@ -1,0 +1,178 @@
+// Each term of the seed's equation against values worked out by hand.
+#include "core/illumination.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace shadelab {
+namespace {
+
+constexpr float kEps = 1e-5f;
+
+Scene scene_without_lights() {
+    Scene scene;
+    scene.lights.clear();
+    return scene;
+}
+
+Light directional(Vec3 direction, Color diffuse, Color specular) {
+    Light light;
+    light.type = LightType::directional;
+    light.direction = direction;
+    light.diffuse = diffuse;
+    light.specular = specular;
+    return light;
+}
+
+TEST(Illumination, AmbientOnlyIsLaTimesKa) {
+    Scene scene = scene_without_lights();
+    scene.ambient = {0.2, 0.4, 1.0};
+    Material m;
+    m.ka = {0.5, 0.25, 0.3};
+    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0, 0, 1), vec3(0, 0, 1));
+    EXPECT_NEAR(i.r, 0.1f, kEps);
+    EXPECT_NEAR(i.g, 0.1f, kEps);
+    EXPECT_NEAR(i.b, 0.3f, kEps);
+}
+
+TEST(Illumination, LambertDiffuseAtKnownAngles) {
+    Material m;
+    m.ka = {0, 0, 0};
+    m.kd = {0.8, 0.5, 1.0};
+    m.ks = {0, 0, 0};
+    // theta = 0, 60 and 90 degrees between N = +z and L: cos = 1, 0.5, 0.
+    const double angles[] = {0.0, 60.0, 90.0};
+    const double expected_cos[] = {1.0, 0.5, 0.0};
+    for (int k = 0; k < 3; ++k) {
+        const double t = angles[k] * M_PI / 180.0;
+        Scene scene = scene_without_lights();
+        scene.lights.push_back(directional({-std::sin(t), 0, -std::cos(t)}, {1, 1, 1}, {0, 0, 0}));
+        const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+        EXPECT_NEAR(i.r, 0.8 * expected_cos[k], kEps) << angles[k];
+        EXPECT_NEAR(i.g, 0.5 * expected_cos[k], kEps) << angles[k];
+        EXPECT_NEAR(i.b, 1.0 * expected_cos[k], kEps) << angles[k];
+    }
+}
+
+TEST(Illumination, AttenuationFormula) {
+    // min(1 / (c1 + c2 d + c3 d^2), 1)
+    EXPECT_NEAR(attenuation(1, 0.5f, 0.25f, 2), 1.0f / 3.0f, kEps);  // 1 + 1 + 1
+    EXPECT_NEAR(attenuation(0, 0, 1, 4), 1.0f / 16.0f, kEps);        // inverse square
+    EXPECT_NEAR(attenuation(0, 0.1f, 0, 5), 1.0f, kEps);             // 1/0.5 = 2, clamped at 1
+    EXPECT_NEAR(attenuation(0.5f, 0, 0, 100), 1.0f, kEps);           // 1/0.5 clamped at 1
+    EXPECT_NEAR(attenuation(2, 0, 0, 7), 0.5f, kEps);                // constant
+    EXPECT_EQ(attenuation(0, 0, 0, 3), 1.0f);                        // all zero: 1, not a division by zero
+    EXPECT_EQ(attenuation(0, 0, 0, 0), 1.0f);
+    EXPECT_EQ(attenuation(0, 1, 1, 0), 1.0f);                        // d = 0
+}
+
+TEST(Illumination, AttenuationAppliesToPointLights) {
+    Material m;
+    m.ka = {0, 0, 0};
+    m.kd = {1, 1, 1};
+    m.ks = {0, 0, 0};
+    Scene scene = scene_without_lights();
+    Light light;
+    light.position = {0, 0, 2};  // d = 2 straight above P
+    light.attenuation = {1, 0.5, 0.25};
+    scene.lights.push_back(light);
+    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    EXPECT_NEAR(i.r, 1.0f / 3.0f, kEps);
+}
+
+TEST(Illumination, PhongAndBlinnPhongAt45Degrees) {
+    // N = +z, L at 45 degrees in the xz plane, V = +z.
+    const vec3 n(0, 0, 1), l = glm::normalize(vec3(1, 0, 1)), v(0, 0, 1);
+    // R = 2 (N.L) N - L = (-sqrt2/2, 0, sqrt2/2): R.V = cos 45.
+    const vec3 r = reflect(n, l);
+    EXPECT_NEAR(r.x, -std::sqrt(0.5f), kEps);
+    EXPECT_NEAR(r.z, std::sqrt(0.5f), kEps);
+    EXPECT_NEAR(specular_phong(n, l, v, 2.0f), 0.5f, kEps);  // cos^2 45
+    // H = (L + V)/|L + V| bisects them: N.H = cos 22.5.
+    const float cos225 = std::cos(22.5f * float(M_PI) / 180.0f);
+    EXPECT_NEAR(glm::dot(n, halfway(l, v)), cos225, kEps);
+    EXPECT_NEAR(specular_blinn_phong(n, l, v, 2.0f), cos225 * cos225, kEps);
+    EXPECT_NEAR(specular_blinn_phong(n, l, v, 10.0f), std::pow(cos225, 10.0f), 1e-5f);
+}
+
+TEST(Illumination, SpecularTermInTheFullEquation) {
+    Material m;
+    m.ka = {0, 0, 0};
+    m.kd = {0, 0, 0};
+    m.ks = {0.5, 0.5, 0.5};
+    m.shininess = 2;
+    Scene scene = scene_without_lights();
+    scene.render.viewer = Viewer::infinite;  // V = +z for the default camera on the z axis
+    scene.lights.push_back(directional({-1, 0, -1}, {0, 0, 0}, {1, 1, 1}));
+    const vec3 phong = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    EXPECT_NEAR(phong.r, 0.5f * 0.5f, kEps);
+    scene.render.specular_model = SpecularModel::blinn_phong;
+    const float cos225 = std::cos(22.5f * float(M_PI) / 180.0f);
+    const vec3 blinn = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    EXPECT_NEAR(blinn.r, 0.5f * cos225 * cos225, kEps);
+}
+
+TEST(Illumination, TwoLightsSum) {
+    Material m;
+    m.ka = {0.1, 0.1, 0.1};
+    m.kd = {1, 1, 1};
+    m.ks = {0, 0, 0};
+    Scene scene = scene_without_lights();
+    scene.ambient = {1, 1, 1};
+    scene.lights.push_back(directional({0, 0, -1}, {0.3, 0.2, 0.1}, {0, 0, 0}));      // N.L = 1
+    scene.lights.push_back(directional({0, -1, -1}, {0.5, 0.5, 0.5}, {0, 0, 0}));     // N.L = cos 45
+    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    EXPECT_NEAR(i.r, 0.1f + 0.3f + 0.5f * std::sqrt(0.5f), kEps);
+    EXPECT_NEAR(i.g, 0.1f + 0.2f + 0.5f * std::sqrt(0.5f), kEps);
+    EXPECT_NEAR(i.b, 0.1f + 0.1f + 0.5f * std::sqrt(0.5f), kEps);
+}
+
+TEST(Illumination, NoSpecularWhenTheLightIsBehindTheSurface) {
+    // L slightly below the surface while R.V would be positive.
+    const vec3 n(0, 0, 1), l = glm::normalize(vec3(1, 0, -0.1f)), v = glm::normalize(vec3(-1, 0, 0.05f));
+    EXPECT_GT(glm::dot(reflect(n, l), v), 0.0f);
+    EXPECT_EQ(specular_phong(n, l, v, 1.0f), 0.0f);
+    EXPECT_EQ(specular_blinn_phong(n, l, v, 1.0f), 0.0f);
+    Material m;
+    m.ka = {0, 0, 0};
+    Scene scene = scene_without_lights();
+    scene.lights.push_back(directional(-l, {1, 1, 1}, {1, 1, 1}));
+    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), n);
+    EXPECT_EQ(i, vec3(0.0f));
+}
+
+TEST(Illumination, HalfwayOfOppositeVectorsIsZeroNotNaN) {
+    const vec3 h = halfway(vec3(0, 0, 1), vec3(0, 0, -1));
+    EXPECT_EQ(h, vec3(0.0f));
+    EXPECT_EQ(specular_blinn_phong(vec3(0, 0, 1), vec3(0, 0, 1), vec3(0, 0, -1), 5.0f), 0.0f);
+}
+
+TEST(Illumination, DisabledLightsAndIntensity) {
+    Material m;
+    m.ka = {0, 0, 0};
+    m.kd = {0.5, 0.5, 0.5};
+    m.ks = {0, 0, 0};
+    Scene scene = scene_without_lights();
+    Light a = directional({0, 0, -1}, {1, 1, 1}, {0, 0, 0});
+    a.intensity = 1.5;
+    Light b = a;
+    b.enabled = false;
+    scene.lights = {a, b};
+    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    EXPECT_NEAR(i.r, 0.75f, kEps);
+}
+
+TEST(Illumination, PointLightAtTheShadedPointIsFinite) {
+    Material m;
+    Scene scene = scene_without_lights();
+    Light light;
+    light.position = {0, 0, 0};
+    light.attenuation = {0, 0, 0};
+    scene.lights.push_back(light);
+    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    EXPECT_TRUE(std::isfinite(i.r) && std::isfinite(i.g) && std::isfinite(i.b));
+}
+
+}  // namespace
+}  // namespace shadelab
