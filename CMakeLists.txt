@@ -12,10 +12,16 @@ endif()
 option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADELAB_TSAN "Build with ThreadSanitizer" OFF)
 option(SHADELAB_GUI "Build the ImGui editor (needs GLFW, OpenGL and Dear ImGui)" ON)
+option(SHADELAB_FUZZ "Build only core and the libFuzzer targets (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHADELAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SHADELAB_FUZZ)
+  # Coverage instrumentation everywhere; the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SHADELAB_TSAN)
@@ -40,6 +46,11 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(core)
+if(SHADELAB_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(editor)
 
 include(CTest)

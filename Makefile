@@ -15,7 +15,13 @@ TEST_PACKAGES := xvfb xauth xdotool imagemagick clang libclang-rt-14-dev
 # Debian's only where the machine has no node of its own.
 NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
 
-.PHONY: all deps test-deps build run test test-release test-asan tsan debug clean
+.PHONY: all deps test-deps build run test test-release test-asan test-tsan test-fuzz tsan fuzz debug clean
+
+# ThreadSanitizer covers the code that runs on worker threads.
+TSAN_TARGETS := core_tests
+TSAN_TESTS := ThreadPool|Renderer|Properties
+# Seconds each libFuzzer target runs: `make fuzz` (default 5 minutes), `make test` (20 s).
+FUZZ_SECONDS ?= 300
 
 all: build
 
@@ -49,6 +55,8 @@ run: build
 test: test-deps
 	$(MAKE) --no-print-directory test-release
 	$(MAKE) --no-print-directory test-asan
+	$(MAKE) --no-print-directory test-tsan
+	$(MAKE) --no-print-directory test-fuzz FUZZ_SECONDS=20
 
 test-release: build/release/build.ninja
 	cmake --build --preset release -j $(JOBS)
@@ -58,9 +66,19 @@ test-asan: build/asan/build.ninja
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 
-tsan: test-deps build/tsan/build.ninja
-	cmake --build --preset tsan -j $(JOBS)
-	ctest --preset tsan -j $(JOBS)
+test-tsan: build/tsan/build.ninja
+	cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
+	ctest --preset tsan -j $(JOBS) -R '$(TSAN_TESTS)'
+
+test-fuzz: build/fuzz/build.ninja
+	cmake --build --preset fuzz -j $(JOBS)
+	SHADELAB_FUZZ_SECONDS=$(FUZZ_SECONDS) ctest --preset fuzz
+
+tsan: test-deps
+	$(MAKE) --no-print-directory test-tsan
+
+fuzz: test-deps
+	$(MAKE) --no-print-directory test-fuzz
 
 debug: deps build/debug/build.ninja
 	cmake --build --preset debug -j $(JOBS)

@@ -22,8 +22,13 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
     std::random_device random;
-    const std::string tag = std::to_string(random());
-    return path.parent_path() / ("." + path.stem().string() + ".tmp-" + tag + path.extension().string());
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on one long concatenation.
+    std::string name = ".";
+    name += path.stem().string();
+    name += ".tmp-";
+    name += std::to_string(random());
+    name += path.extension().string();
+    return path.parent_path() / name;
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# run_fuzzer.sh FUZZER CORPUS ARTIFACTS   fuzz for $SHADELAB_FUZZ_SECONDS (default 20) seconds
+# run_fuzzer.sh --replay FUZZER DIR...    run every input file in DIR... once
+# The committed corpus is only read: new inputs go to a scratch folder.
+set -euo pipefail
+if [ "$1" = "--replay" ]; then
+  fuzzer=$2; shift 2
+  files=$(find "$@" -type f ! -name '.gitkeep' 2>/dev/null | sort)
+  [ -n "$files" ] || { echo "no inputs to replay"; exit 0; }
+  # shellcheck disable=SC2086
+  exec "$fuzzer" -runs=1 $files
+fi
+fuzzer=$1 corpus=$2 artifacts=$3
+seconds=${SHADELAB_FUZZ_SECONDS:-20}
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+mkdir -p "$artifacts"
+echo "fuzzing $(basename "$fuzzer") for ${seconds}s from $corpus; crashes go to $artifacts"
+"$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+  -artifact_prefix="$artifacts/" "$scratch" "$corpus"
