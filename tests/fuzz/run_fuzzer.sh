@@ -12,9 +12,13 @@ if [ "$1" = "--replay" ]; then
 fi
 fuzzer=$1 corpus=$2 artifacts=$3
 seconds=${SHADELAB_FUZZ_SECONDS:-20}
+# A dictionary beside the corpus (tests/fuzz/<name>.dict) teaches the fuzzer the format's words.
+dict="$(dirname "$corpus")/../$(basename "$corpus").dict"
+dict_option=()
+[ -f "$dict" ] && dict_option=(-dict="$dict")
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 mkdir -p "$artifacts"
 echo "fuzzing $(basename "$fuzzer") for ${seconds}s from $corpus; crashes go to $artifacts"
-"$fuzzer" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+"$fuzzer" "${dict_option[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
   -artifact_prefix="$artifacts/" "$scratch" "$corpus"
