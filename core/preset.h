@@ -46,8 +46,15 @@ Preset parse_preset(std::string_view text, const std::string& source,
 // Reads and parses a file; a missing or unreadable file is a PresetError too.
 Preset load_preset(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
 
-// The canonical text of a preset: 2-space indent, fixed key order, numbers
-// that read back bit-identical, a final newline.
+// The canonical text of a preset: 2-space indent, fixed key order, arrays of
+// numbers on one line, numbers in the shortest form that reads back
+// bit-identical (integral values without ".0"), a final newline. So
+// save -> load -> save gives the same bytes.
 std::string format_preset(const Preset& preset);
+
+// Loads a preset into the edited pair: its material replaces `material` and
+// its scene replaces `scene`, each only if the preset has one. A material-only
+// preset keeps the current scene; a rig (scene-only) keeps the material.
+void apply_preset(const Preset& preset, Material& material, Scene& scene);
 
 }  // namespace shadelab

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -241,6 +242,55 @@ std::string text_position(std::string_view text, std::size_t offset) {
 
 Json write_vec3(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
 
+// A number in the shortest text that reads back as the same double:
+// integral values without a fraction ("35", not "35.0"), -0 as "-0.0" (a bare
+// "-0" would read back as the integer 0).
+std::string number_text(double x) {
+    if (!std::isfinite(x)) return "null";  // never produced: every number read or written is finite
+    if (x == 0) return std::signbit(x) ? "-0.0" : "0";
+    if (std::floor(x) == x && std::fabs(x) < 9007199254740992.0) return std::to_string(static_cast<long long>(x));
+    char buffer[32];
+    const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, x);
+    return error == std::errc() ? std::string(buffer, end) : Json(x).dump();
+}
+
+std::string scalar_text(const Json& value) {
+    if (value.is_number_float()) return number_text(value.get<double>());
+    return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+bool is_scalar(const Json& value) { return !value.is_object() && !value.is_array(); }
+
+// The canonical layout: objects one member per line with a 2-space indent,
+// arrays of scalars on one line ("[0.1, 0.2, 0.3]"), other arrays one element per line.
+void write_canonical(const Json& value, int indent, std::string& out) {
+    const std::string inner(indent + 2, ' '), outer(indent, ' ');
+    if (value.is_object()) {
+        if (value.empty()) return void(out += "{}");
+        out += "{\n";
+        bool first = true;
+        for (const auto& [key, member] : value.items()) {
+            if (!first) out += ",\n";
+            first = false;
+            out += inner + Json(key).dump(-1, ' ', false, Json::error_handler_t::replace) + ": ";
+            write_canonical(member, indent + 2, out);
+        }
+        out += "\n" + outer + "}";
+    } else if (value.is_array()) {
+        if (value.empty()) return void(out += "[]");
+        const bool inline_array = std::all_of(value.begin(), value.end(), is_scalar);
+        out += inline_array ? "[" : "[\n";
+        for (std::size_t i = 0; i < value.size(); ++i) {
+            if (i > 0) out += inline_array ? ", " : ",\n";
+            if (!inline_array) out += inner;
+            write_canonical(value[i], indent + 2, out);
+        }
+        out += inline_array ? "]" : "\n" + outer + "]";
+    } else {
+        out += scalar_text(value);
+    }
+}
+
 }  // namespace
 
 Preset parse_preset(std::string_view text, const std::string& source, std::vector<std::string>* warnings) {
@@ -265,7 +315,8 @@ Preset parse_preset(std::string_view text, const std::string& source, std::vecto
     r.expect_object(root, "", "", {"shadelab", "name", "description", "material", "scene"});
     auto version = root.find("shadelab");
     if (version == root.end()) r.fail("shadelab", "required field missing (the format version, 1)");
-    if (!version->is_number_integer() || version->get<double>() < 1)
+    if (!version->is_number() || std::floor(version->get<double>()) != version->get<double>() ||
+        version->get<double>() < 1)
         r.fail("shadelab", "expected the format version 1, got " + shown(*version));
     if (version->get<double>() > kPresetFormatVersion)
         r.fail("shadelab", "format version " + shown(*version) + " is newer than this Shadelab reads (" +
@@ -336,7 +387,9 @@ std::string format_preset(const Preset& preset) {
         if (root.contains(where.parent_pointer()) && root[where.parent_pointer()].is_object())
             root[where] = Json::parse(value);
     }
-    return root.dump(2) + "\n";
+    std::string text;
+    write_canonical(root, 0, text);
+    return text + "\n";
 }
 
 }  // namespace shadelab

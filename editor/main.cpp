@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
     int exit_code = kExitOk;
     add_render_command(app, exit_code);
+    add_preset_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -13,5 +13,6 @@ inline constexpr int kExitFailure = 1;  // something other than the input went w
 inline constexpr int kExitBadInput = 2;  // bad usage or bad input
 
 void add_render_command(CLI::App& app, int& exit_code);
+void add_preset_command(CLI::App& app, int& exit_code);
 
 }  // namespace shadelab::cli
