@@ -61,7 +61,17 @@ fs::path backup_path(const fs::path& path) { return fs::path(path.string() + ".b
 AtomicFile::AtomicFile(fs::path target, AtomicWriteOptions options) : target_(std::move(target)), options_(options) {
     if (target_.filename().empty()) throw AtomicFileError(target_, "is not a file name");
     std::error_code ec;
-    if (fs::is_directory(target_, ec)) throw AtomicFileError(target_, "is a directory");
+    const fs::file_status status = fs::status(target_, ec);
+    if (fs::is_directory(status)) throw AtomicFileError(target_, "is a directory");
+    // A device or a pipe (/dev/null, /dev/full, a FIFO) cannot be replaced, and
+    // must not be: it is written in place, and its errors (ENOSPC) reported.
+    if (fs::is_character_file(status) || fs::is_fifo(status)) {
+        direct_ = true;
+        temp_ = target_;
+        return;
+    }
+    if (fs::exists(status) && !fs::is_regular_file(status))
+        throw AtomicFileError(target_, "is not a regular file, a device or a pipe");
     // ".<stem>.tmp-XXXXXX<ext>": hidden, recognisable, and with the target's extension.
     const std::string extension = target_.extension().string();
     std::string temp_name = target_.stem().string();
@@ -85,11 +95,15 @@ AtomicFile::AtomicFile(fs::path target, AtomicWriteOptions options) : target_(st
 }
 
 AtomicFile::~AtomicFile() {
-    if (!committed_ && !temp_.empty()) ::unlink(temp_.c_str());
+    if (!committed_ && !direct_ && !temp_.empty()) ::unlink(temp_.c_str());
 }
 
 void AtomicFile::commit() {
     if (committed_) throw AtomicFileError(target_, "already committed");
+    if (direct_) {
+        committed_ = true;
+        return;
+    }
     {
         Descriptor fd(::open(temp_.c_str(), O_RDONLY | O_CLOEXEC));
         if (fd.get() < 0) throw AtomicFileError(target_, "cannot reopen the temporary file: " + errno_text(errno));
@@ -117,7 +131,7 @@ void AtomicFile::commit() {
 void write_file_atomically(const fs::path& path, std::string_view bytes, const AtomicWriteOptions& options) {
     AtomicFile file(path, options);
     {
-        Descriptor fd(::open(file.temp_path().c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC));
+        Descriptor fd(::open(file.temp_path().c_str(), O_WRONLY | (file.direct() ? 0 : O_TRUNC) | O_CLOEXEC));
         if (fd.get() < 0) throw AtomicFileError(path, "cannot open the temporary file: " + errno_text(errno));
         std::size_t done = 0;
         while (done < bytes.size()) {

@@ -39,6 +39,10 @@ std::filesystem::path backup_path(const std::filesystem::path& path);
 void write_file_atomically(const std::filesystem::path& path, std::string_view bytes,
                            const AtomicWriteOptions& options = {});
 
+// A target that is a device or a pipe (/dev/null, /dev/full, a FIFO) is
+// written in place instead: it cannot be replaced, and its errors (a full
+// /dev/full) are reported like any other.
+//
 // For writers that must be given a path of their own (an image or glTF
 // library): write to temp_path(), then commit(). The temporary file keeps the
 // target's extension, so libraries that choose the format by extension choose
@@ -57,6 +61,8 @@ public:
 
     const std::filesystem::path& target() const { return target_; }
     const std::filesystem::path& temp_path() const { return temp_; }
+    // True when the target is a device or a pipe: temp_path() is the target itself.
+    bool direct() const { return direct_; }
 
     // fsyncs the temporary file, keeps the backup if asked, renames it over
     // the target and fsyncs the folder. Throws AtomicFileError.
@@ -66,6 +72,7 @@ private:
     std::filesystem::path target_, temp_;
     AtomicWriteOptions options_;
     bool committed_ = false;
+    bool direct_ = false;
 };
 
 }  // namespace shadelab

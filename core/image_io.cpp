@@ -1,11 +1,12 @@
 // The only file that includes OpenImageIO.
 #include "core/image_io.h"
 
+#include "core/atomic_file.h"
+
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cctype>
-#include <random>
 #include <system_error>
 
 namespace shadelab {
@@ -20,16 +21,7 @@ std::string lower_extension(const std::filesystem::path& path) {
     return ext;
 }
 
-std::filesystem::path temporary_beside(const std::filesystem::path& path) {
-    std::random_device random;
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on one long concatenation.
-    std::string name = ".";
-    name += path.stem().string();
-    name += ".tmp-";
-    name += std::to_string(random());
-    name += path.extension().string();
-    return path.parent_path() / name;
-}
+std::string nonempty(std::string text, const char* fallback) { return text.empty() ? fallback : text; }
 
 }  // namespace
 
@@ -68,25 +60,16 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
            : type == OIIO::TypeDesc::UINT16 ? static_cast<const void*>(words.data())
                                              : static_cast<const void*>(bytes.data());
 
-    const std::filesystem::path temp = temporary_beside(path);
-    std::error_code ignored;
-    if (!out->open(temp.string(), spec)) {
-        const std::string error = out->geterror();
-        std::filesystem::remove(temp, ignored);
-        throw ImageIoError(name + ": cannot write: " + (error.empty() ? "open failed" : error));
-    }
-    const bool written = out->write_image(type, data);
-    const bool closed = out->close();
-    if (!written || !closed) {
-        const std::string error = out->geterror();
-        std::filesystem::remove(temp, ignored);
-        throw ImageIoError(name + ": cannot write: " + (error.empty() ? "write failed" : error));
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-    if (ec) {
-        std::filesystem::remove(temp, ignored);
-        throw ImageIoError(name + ": cannot replace the file: " + ec.message());
+    try {
+        AtomicFile file(path);  // a temporary file beside `path`, renamed over it on commit
+        if (!out->open(file.temp_path().string(), spec))
+            throw ImageIoError(name + ": cannot write: " + nonempty(out->geterror(), "open failed"));
+        const bool written = out->write_image(type, data);
+        const bool closed = out->close();
+        if (!written || !closed) throw ImageIoError(name + ": cannot write: " + nonempty(out->geterror(), "write failed"));
+        file.commit();
+    } catch (const AtomicFileError& e) {
+        throw ImageIoError(e.what());
     }
 }
 
