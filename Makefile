@@ -58,11 +58,18 @@ test: test-deps
 	$(MAKE) --no-print-directory test-tsan
 	$(MAKE) --no-print-directory test-fuzz FUZZ_SECONDS=20
 
-test-release: build/release/build.ninja
+# Ajv, the independent JSON Schema validator of docs/preset.schema.json, from the
+# committed lock file; npm ci runs again only when the lock file changes.
+SCHEMA_NODE_MODULES := tests/schema/node_modules/.package-lock.json
+$(SCHEMA_NODE_MODULES): tests/schema/package.json tests/schema/package-lock.json
+	cd tests/schema && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+test-release: $(SCHEMA_NODE_MODULES) build/release/build.ninja
 	cmake --build --preset release -j $(JOBS)
 	ctest --preset release -j $(JOBS)
 
-test-asan: build/asan/build.ninja
+test-asan: $(SCHEMA_NODE_MODULES) build/asan/build.ninja
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
 

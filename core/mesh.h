@@ -33,6 +33,25 @@ Mesh make_torus(int tube_segments, int ring_segments);
 // The square [-1,1]^2 in the plane z = 0 facing +z, cut into rows x columns quads.
 Mesh make_plane(int rows, int columns);
 
+// The artifact meshes (docs/presets.md), each made to show one of the seed's
+// problems of interpolated shading. All lie in the z = 0 plane facing +z.
+//
+// A T-junction: the square [-1,0]x[-1,1] as one big quad beside two small
+// quads [0,1]x[-1,0] and [0,1]x[0,1]. Their shared vertex C = (0,0) lies on the
+// big quad's edge but is not one of its vertices. Normals are those of a dome,
+// normalize(x, y, 1.5), so C's normal differs from the big quad's edge.
+Mesh make_t_junction();
+// A corrugated sheet over [-1,1]^2: `ridges` ridges of height 0.25 along y
+// (a triangle wave in x), `rows` rows in y. Each vertex normal is the average
+// of the normals of the planar quads that meet there, so it points straight up
+// at every ridge and valley; only the left and right edges lean.
+Mesh make_corrugated(int rows, int ridges);
+// Two unit squares side by side (centres x = -0.55 and 0.55) with the same
+// corner normals: (0,0,1) at the top-left corner, tilted about 60 degrees away
+// at the other three. The left square is split along the diagonal through the
+// top-left corner, the right one along the other diagonal.
+Mesh make_quad_pair();
+
 // The mesh a MeshSpec names.
 Mesh build_mesh(const MeshSpec& spec);
 

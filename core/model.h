@@ -50,13 +50,14 @@ struct Camera {
     double fov_y = 35.0;  // vertical field of view, degrees, in (0, 180)
 };
 
-enum class MeshShape { sphere, cube, torus, plane };
+// t_junction, corrugated and quad_pair are the artifact meshes of docs/presets.md.
+enum class MeshShape { sphere, cube, torus, plane, t_junction, corrugated, quad_pair };
 
 // Which mesh the preview draws. Shapes are built by build_mesh() (core/shapes.h).
 struct MeshSpec {
     MeshShape shape = MeshShape::sphere;
-    int stacks = 48;  // sphere: subdivisions of theta; torus: of the tube; plane: rows
-    int slices = 96;  // sphere: subdivisions of phi; torus: around the ring; plane: columns
+    int stacks = 48;  // sphere: subdivisions of theta; torus: of the tube; plane, corrugated: rows
+    int slices = 96;  // sphere: subdivisions of phi; torus: around the ring; plane: columns; corrugated: ridges
 };
 
 enum class Shading { flat, gouraud, phong };

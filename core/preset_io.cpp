@@ -198,9 +198,10 @@ Scene read_scene(Reader& r, const Json& j) {
         r.expect_object(m, "scene.mesh", "/scene/mesh", {"shape", "stacks", "slices"});
         MeshSpec& mesh = scene.mesh;
         optional_field(m, "shape", [&](const Json& v) { mesh.shape = r.enumeration<MeshShape>(v, "scene.mesh.shape"); });
-        // The fewest subdivisions that still make a closed shape.
+        // The fewest subdivisions that still make the shape (docs/preset.schema.json says the same);
+        // shapes of a fixed layout (cube, t-junction, quad-pair) ignore them.
         const int min_stacks = mesh.shape == MeshShape::sphere ? 2 : mesh.shape == MeshShape::torus ? 3 : 1;
-        const int min_slices = mesh.shape == MeshShape::plane ? 1 : 3;
+        const int min_slices = mesh.shape == MeshShape::sphere || mesh.shape == MeshShape::torus ? 3 : 1;
         optional_field(m, "stacks", [&](const Json& v) { mesh.stacks = r.integer(v, "scene.mesh.stacks", min_stacks, kMaxTessellation); });
         optional_field(m, "slices", [&](const Json& v) { mesh.slices = r.integer(v, "scene.mesh.slices", min_slices, kMaxTessellation); });
     });

@@ -103,12 +103,76 @@ Mesh make_plane(int rows, int columns) {
     return mesh;
 }
 
+Mesh make_t_junction() {
+    Mesh mesh;
+    // 0..3 the big quad's corners, 4..5 the small quads' right corners, 6 = C.
+    const glm::vec3 p[] = {{-1, -1, 0}, {0, -1, 0}, {0, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {1, 1, 0}, {0, 0, 0}, {1, 0, 0}};
+    for (const glm::vec3& v : p) {
+        mesh.positions.push_back(v);
+        mesh.normals.push_back(glm::normalize(glm::vec3(v.x, v.y, 1.5f)));  // a dome's normals
+    }
+    mesh.indices = {0, 1, 2, 0, 2, 3,   // the big quad: C is not among its vertices
+                    1, 4, 7, 1, 7, 6,   // lower small quad
+                    6, 7, 5, 6, 5, 2};  // upper small quad
+    return mesh;
+}
+
+Mesh make_corrugated(int rows, int ridges) {
+    constexpr float height = 0.25f;
+    Mesh mesh;
+    const int columns = 2 * ridges;  // a valley-to-ridge and a ridge-to-valley face per ridge
+    const auto vertex = [columns](int i, int j) { return static_cast<std::uint32_t>(i * (columns + 1) + j); };
+    for (int i = 0; i <= rows; ++i)
+        for (int j = 0; j <= columns; ++j)
+            mesh.positions.emplace_back(-1.0f + 2.0f * j / columns, -1.0f + 2.0f * i / rows, j % 2 ? height : 0.0f);
+    for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < columns; ++j)
+            mesh.indices.insert(mesh.indices.end(), {vertex(i, j), vertex(i, j + 1), vertex(i + 1, j + 1),
+                                                     vertex(i, j), vertex(i + 1, j + 1), vertex(i + 1, j)});
+    // Gouraud's vertex normal: the average of the normals of the polygons (here the planar
+    // valley-to-ridge quads) that meet at the vertex. The two quads at a ridge or valley lean
+    // equally left and right, so the average points straight up: the point of the shape.
+    const auto quad_normal = [&](int j) {  // column j's quad; its normal does not depend on the row
+        const glm::vec3 a = mesh.positions[vertex(0, j)], b = mesh.positions[vertex(0, j + 1)],
+                        c = mesh.positions[vertex(1, j)];
+        return glm::normalize(glm::cross(b - a, c - a));
+    };
+    for (int i = 0; i <= rows; ++i)
+        for (int j = 0; j <= columns; ++j) {
+            glm::vec3 sum(0.0f);
+            if (j > 0) sum += quad_normal(j - 1);
+            if (j < columns) sum += quad_normal(j);
+            mesh.normals.push_back(glm::normalize(sum));
+        }
+    return mesh;
+}
+
+Mesh make_quad_pair() {
+    Mesh mesh;
+    for (const float centre : {-0.55f, 0.55f}) {
+        const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+        // Corners counter-clockwise from the top-left A: A, bottom-left D, bottom-right C, top-right B.
+        for (const auto& [u, v] : {std::pair{0.0f, 0.0f}, {0.0f, 1.0f}, {1.0f, 1.0f}, {1.0f, 0.0f}}) {
+            mesh.positions.emplace_back(centre - 0.5f + u, 0.5f - v, 0.0f);
+            mesh.normals.push_back(glm::normalize(glm::vec3(2.0f * u, -2.0f * v, 1.0f)));  // A faces +z
+        }
+        if (centre < 0)  // along the diagonal A-C: both triangles share the bright corner
+            mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+        else  // along the diagonal D-B: one triangle has it, the other is all dark corners
+            mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 3, base + 1, base + 2, base + 3});
+    }
+    return mesh;
+}
+
 Mesh build_mesh(const MeshSpec& spec) {
     switch (spec.shape) {
         case MeshShape::sphere: return make_uv_sphere(spec.stacks, spec.slices);
         case MeshShape::cube: return make_cube();
         case MeshShape::torus: return make_torus(spec.stacks, spec.slices);
         case MeshShape::plane: return make_plane(spec.stacks, spec.slices);
+        case MeshShape::t_junction: return make_t_junction();
+        case MeshShape::corrugated: return make_corrugated(spec.stacks, spec.slices);
+        case MeshShape::quad_pair: return make_quad_pair();
     }
     throw std::invalid_argument("unknown mesh shape");
 }

@@ -11,6 +11,12 @@ file(GLOB SHADELAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*
 add_executable(cli_tests ${SHADELAB_CLI_TESTS})
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cli_tests PRIVATE shadelab_core GTest::gtest GTest::gtest_main)
-target_compile_definitions(cli_tests PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>")
+# Node runs the independent schema validator (Ajv, tests/schema); make test installs both.
+find_program(SHADELAB_NODE_EXECUTABLE node)
+if(NOT SHADELAB_NODE_EXECUTABLE)
+  set(SHADELAB_NODE_EXECUTABLE "")
+endif()
+target_compile_definitions(cli_tests PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>"
+                           SHADELAB_NODE="${SHADELAB_NODE_EXECUTABLE}")
 add_dependencies(cli_tests shadelab)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -4,9 +4,25 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <sstream>
 
 namespace shadelab {
 namespace {
+
+// The line of `text` that starts with `prefix`, or "".
+std::string line_starting(const std::string& text, const std::string& prefix) {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind(prefix, 0) == 0) return line;
+    return "";
+}
+
+std::vector<std::string> columns(const std::string& line) {
+    std::istringstream words(line);
+    std::vector<std::string> out;
+    for (std::string w; words >> w;) out.push_back(w);
+    return out;
+}
 
 // A user library of its own for each test ($XDG_DATA_HOME is inherited by shadelab).
 class PresetCli : public testing::Test {
@@ -21,7 +37,8 @@ TEST_F(PresetCli, ListShowsShippedPresetsAndTheUserFolder) {
     const CommandResult r = run_shadelab({"preset", "list"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("user library: " + dir.path("data/shadelab/presets")), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("black-plastic      materials  material        Black plastic\n"), std::string::npos) << r.out;
+    EXPECT_EQ(columns(line_starting(r.out, "black-plastic ")),
+              (std::vector<std::string>{"black-plastic", "materials", "material", "Black", "plastic"}));
     EXPECT_NE(r.out.find("teapots"), std::string::npos);
     EXPECT_EQ(r.err, "");
 }
@@ -32,8 +49,8 @@ TEST_F(PresetCli, SaveShowRenameDuplicateDelete) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.out, "saved \"gold\" to " + user_file("gold.json") + "\n");
     r = run_shadelab({"preset", "list"});
-    EXPECT_NE(r.out.find("gold               user       material        gold  (shadows the shipped preset)"), std::string::npos)
-        << r.out;
+    EXPECT_EQ(columns(line_starting(r.out, "gold ")),
+              (std::vector<std::string>{"gold", "user", "material", "gold", "(shadows", "the", "shipped", "preset)"}));
     r = run_shadelab({"preset", "show", "gold"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("\"shininess\": 12\n"), std::string::npos) << r.out;
