@@ -13,6 +13,13 @@ option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(SHADELAB_TSAN "Build with ThreadSanitizer" OFF)
 option(SHADELAB_GUI "Build the ImGui editor (needs GLFW, OpenGL and Dear ImGui)" ON)
 option(SHADELAB_FUZZ "Build only core and the libFuzzer targets (needs clang)" OFF)
+# bench/ (make bench) builds with the optimised, uninstrumented release build only.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SHADELAB_SANITIZE AND NOT SHADELAB_TSAN)
+  set(_shadelab_bench_default ON)
+else()
+  set(_shadelab_bench_default OFF)
+endif()
+option(SHADELAB_BENCH "Build bench/: Google Benchmark and the llvmpipe reference" ${_shadelab_bench_default})
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SHADELAB_SANITIZE)
@@ -52,6 +59,9 @@ if(SHADELAB_FUZZ)
   return()
 endif()
 add_subdirectory(editor)
+if(SHADELAB_BENCH)
+  add_subdirectory(bench)
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -9,13 +9,13 @@ JOBS ?= $(shell nproc)
 PACKAGES := build-essential cmake ninja-build pkg-config git \
   libglm-dev nlohmann-json3-dev libopenimageio-dev openimageio-tools libcli11-dev libfmt-dev \
   libtinygltf-dev libtinyobjloader-dev libimgui-dev libglfw3-dev libgl-dev fonts-dejavu-core \
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev
 TEST_PACKAGES := xvfb xauth xdotool imagemagick clang libclang-rt-14-dev
 # Node.js runs the independent checkers (Ajv, the Khronos glTF validator); take
 # Debian's only where the machine has no node of its own.
 NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
 
-.PHONY: all deps test-deps build run test test-release test-asan test-tsan test-fuzz tsan fuzz debug clean
+.PHONY: all deps test-deps build run test test-release test-asan test-tsan test-fuzz tsan fuzz debug bench clean
 
 # ThreadSanitizer covers the code that runs on worker threads.
 TSAN_TARGETS := core_tests
@@ -86,6 +86,14 @@ tsan: test-deps
 
 fuzz: test-deps
 	$(MAKE) --no-print-directory test-fuzz
+
+# The benchmarks of docs/BENCHMARKS.md (release build; never run by `make test`):
+# our renderer and Mesa's llvmpipe on the same scenes, then the 2048^2 peak memory.
+bench: deps build/release/build.ninja
+	cmake --build --preset release -j $(JOBS) --target shadelab_bench shadelab_peak_memory
+	./build/release/bench/shadelab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+	  --summary=build/release/bench/summary.md $(BENCH_ARGS)
+	./build/release/bench/shadelab_peak_memory 2048
 
 debug: deps build/debug/build.ninja
 	cmake --build --preset debug -j $(JOBS)

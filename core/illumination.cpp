@@ -18,6 +18,11 @@ vec3 normalize_or(vec3 v, vec3 fallback) {
 
 ShadingContext prepare_shading(const Material& material, const Scene& scene) {
     ShadingContext ctx;
+    prepare_shading(material, scene, ctx);
+    return ctx;
+}
+
+void prepare_shading(const Material& material, const Scene& scene, ShadingContext& ctx) {
     // Ambient reflection: I = La ka.
     ctx.ambient = to_float(scene.ambient * material.ka);
     ctx.shininess = static_cast<float>(material.shininess);
@@ -25,6 +30,7 @@ ShadingContext prepare_shading(const Material& material, const Scene& scene) {
     ctx.viewer = scene.render.viewer;
     ctx.eye = to_float(scene.camera.eye);
     ctx.to_viewer = normalize_or(to_float(scene.camera.eye - scene.camera.target), vec3(0, 0, 1));
+    ctx.lights.clear();
     for (const Light& light : scene.lights) {
         if (!light.enabled) continue;
         ShadingLight s;
@@ -39,7 +45,6 @@ ShadingContext prepare_shading(const Material& material, const Scene& scene) {
         s.c3 = static_cast<float>(light.attenuation.c3);
         ctx.lights.push_back(s);
     }
-    return ctx;
 }
 
 float attenuation(float c1, float c2, float c3, float d) {

@@ -40,6 +40,8 @@ struct ShadingContext {
 };
 
 ShadingContext prepare_shading(const Material& material, const Scene& scene);
+// The same into an existing context, reusing its storage (no allocation once it has held as many lights).
+void prepare_shading(const Material& material, const Scene& scene, ShadingContext& ctx);
 
 // f_att = min(1 / (c1 + c2 d + c3 d^2), 1); a zero denominator gives 1.
 float attenuation(float c1, float c2, float c3, float d);

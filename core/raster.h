@@ -44,12 +44,13 @@ struct Coverage {
 };
 
 // Calls fragment(Coverage) for each pixel centre of rows [row_begin, row_end)
-// that the triangle covers under the top-left rule.
+// that the triangle covers under the top-left rule, row by row, left to right.
 template <class Fragment>
 void rasterize(const ScreenTriangle& t, int row_begin, int row_end, Fragment&& fragment) {
     const int y0 = std::max(t.y_min, row_begin), y1 = std::min(t.y_max, row_end - 1);
     if (y0 > y1) return;
-    // Edge i is opposite vertex i: from vertex i+1 to vertex i+2.
+    // Edge i is opposite vertex i: from vertex i+1 to vertex i+2. Its function
+    // w_i(x, y) = a_i (x - x_j) + b_i (y - y_j) is >= 0 inside.
     std::int64_t a[3], b[3], row_w[3];
     const std::int64_t px0 = std::int64_t{t.x_min} * kSubpixel + kSubpixel / 2;
     const std::int64_t py0 = std::int64_t{y0} * kSubpixel + kSubpixel / 2;
@@ -64,18 +65,27 @@ void rasterize(const ScreenTriangle& t, int row_begin, int row_end, Fragment&& f
     // Twice the triangle's area: edge 0's function at vertex 0.
     const double area = static_cast<double>(a[0]) * (t.x[0] - t.x[1]) + static_cast<double>(b[0]) * (t.y[0] - t.y[1]);
     const float inv = static_cast<float>(1.0 / area);
-    for (int y = y0; y <= y1; ++y) {
-        std::int64_t w0 = row_w[0], w1 = row_w[1], w2 = row_w[2];
-        for (int x = t.x_min; x <= t.x_max; ++x) {
-            if ((w0 | w1 | w2) >= 0) {
-                const float l1 = static_cast<float>(w1) * inv, l2 = static_cast<float>(w2) * inv;
-                fragment(Coverage{x, y, 1.0f - l1 - l2, l1, l2});
+    const int columns = t.x_max - t.x_min;
+    for (int y = y0; y <= y1; ++y, row_w[0] += b[0] * kSubpixel, row_w[1] += b[1] * kSubpixel, row_w[2] += b[2] * kSubpixel) {
+        // The triangle is convex, so the covered pixels of a row are one span [lo, hi]
+        // of offsets from x_min: solve w_i + a_i S dx >= 0 for each edge, exactly.
+        std::int64_t lo = 0, hi = columns;
+        for (int i = 0; i < 3; ++i) {
+            const std::int64_t step = a[i] * kSubpixel, w = row_w[i];
+            if (step > 0) {
+                if (w < 0) lo = std::max(lo, (-w + step - 1) / step);  // ceil(-w / step)
+            } else if (step < 0) {
+                hi = w < 0 ? -1 : std::min(hi, w / -step);  // floor(w / -step)
+            } else if (w < 0) {
+                hi = -1;
             }
-            w0 += a[0] * kSubpixel;
-            w1 += a[1] * kSubpixel;
-            w2 += a[2] * kSubpixel;
         }
-        for (int i = 0; i < 3; ++i) row_w[i] += b[i] * kSubpixel;
+        if (lo > hi) continue;
+        std::int64_t w1 = row_w[1] + a[1] * kSubpixel * lo, w2 = row_w[2] + a[2] * kSubpixel * lo;
+        for (int x = t.x_min + int(lo); x <= t.x_min + int(hi); ++x, w1 += a[1] * kSubpixel, w2 += a[2] * kSubpixel) {
+            const float l1 = static_cast<float>(w1) * inv, l2 = static_cast<float>(w2) * inv;
+            fragment(Coverage{x, y, 1.0f - l1 - l2, l1, l2});
+        }
     }
 }
 

@@ -6,17 +6,26 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <cfloat>
 #include <cmath>
+#include <functional>
 
 namespace shadelab {
 
 namespace {
 
-constexpr int kBandRows = 16;  // rows per unit of parallel raster work
+constexpr int kBandRows = 16;               // rows per unit of parallel raster work
+constexpr std::size_t kVertexGrain = 4096;  // vertices per unit of parallel vertex work
+constexpr std::size_t kTriangleGrain = 8192;
+constexpr std::uint32_t kNoTriangle = ~std::uint32_t{0};
 
-void parallel(ThreadPool* pool, std::size_t count, const std::function<void(std::size_t)>& body) {
+// Runs body(i) for i in [0, count), on the pool when there is one. The body is
+// passed by reference so that no std::function allocates per frame.
+template <class Body>
+void parallel(ThreadPool* pool, std::size_t count, Body&& body) {
     if (pool) {
-        pool->parallel_for(count, body);
+        pool->parallel_for(count, std::function<void(std::size_t)>(std::ref(body)));
     } else {
         for (std::size_t i = 0; i < count; ++i) body(i);
     }
@@ -35,7 +44,7 @@ glm::vec3 unit_or(glm::vec3 v, glm::vec3 fallback) {
 const Image& Renderer::render(const Material& material, const Scene& scene, const Mesh& mesh) {
     const RenderSettings& settings = scene.render;
     const int width = settings.width, height = settings.height;
-    const ShadingContext ctx = prepare_shading(material, scene);
+    prepare_shading(material, scene, ctx_);
     const Projection projection = make_projection(scene.camera, width, height);
     const std::size_t vertex_count = mesh.positions.size();
     const std::size_t triangle_count = mesh.triangle_count();
@@ -43,25 +52,38 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     if (radiance_.width != width || radiance_.height != height) {
         radiance_ = Image(width, height);
         depth_.assign(std::size_t(width) * height, 0.0f);
+        scratch_.clear();
     }
-    std::fill(radiance_.pixels.begin(), radiance_.pixels.end(), glm::vec3(settings.background));
-    std::fill(depth_.begin(), depth_.end(), 0.0f);
+    const std::size_t workers = pool_ ? pool_->size() : 1;
+    if (scratch_.size() != workers) {
+        scratch_.resize(workers);
+        for (BandScratch& s : scratch_) {
+            s.triangle.resize(std::size_t(kBandRows) * width);
+            s.l1.resize(s.triangle.size());
+            s.l2.resize(s.triangle.size());
+        }
+    }
 
     // Vertex stage: clip-space positions, and Gouraud's lighting at each vertex.
     clip_.resize(vertex_count);
-    if (settings.shading == Shading::gouraud) vertex_radiance_.resize(vertex_count);
-    parallel(pool_, chunk_count(vertex_count, 4096), [&](std::size_t chunk) {
-        const std::size_t end = std::min(vertex_count, (chunk + 1) * 4096);
-        for (std::size_t v = chunk * 4096; v < end; ++v) {
-            clip_[v] = projection.to_clip(mesh.positions[v]);
-            if (settings.shading == Shading::gouraud)
-                vertex_radiance_[v] = illuminate(ctx, mesh.positions[v], mesh.normals[v]);
+    const bool gouraud = settings.shading == Shading::gouraud;
+    if (gouraud) vertex_radiance_.resize(vertex_count);
+    parallel(pool_, chunk_count(vertex_count, kVertexGrain), [&](std::size_t chunk) {
+        const std::size_t begin = chunk * kVertexGrain, end = std::min(vertex_count, begin + kVertexGrain);
+        for (std::size_t v = begin; v < end; ++v) clip_[v] = projection.to_clip(mesh.positions[v]);
+        if (!gouraud) return;
+        ShadingBatch batch;
+        for (std::size_t first = begin; first < end; first += ShadingBatch::kCapacity) {
+            batch.count = 0;
+            const std::size_t last = std::min(end, first + ShadingBatch::kCapacity);
+            for (std::size_t v = first; v < last; ++v) batch.push(mesh.positions[v], mesh.normals[v]);
+            illuminate_batch(ctx_, batch);
+            for (std::size_t v = first; v < last; ++v) vertex_radiance_[v] = batch.radiance(int(v - first));
         }
     });
 
     // Primitive stage: clip, project and cull each triangle; flat shading's one
     // evaluation per polygon at its centroid with the face normal.
-    constexpr std::size_t kTriangleGrain = 8192;
     const std::size_t triangle_chunks = chunk_count(triangle_count, kTriangleGrain);
     if (chunk_triangles_.size() < triangle_chunks) chunk_triangles_.resize(triangle_chunks);
     if (settings.shading == Shading::flat) face_radiance_.resize(triangle_count);
@@ -77,13 +99,18 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
             if (settings.shading == Shading::flat && out.size() != before) {
                 const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
                 const glm::vec3 face_normal = unit_or(glm::cross(b - a, c - a), mesh.normals[index[0]]);
-                face_radiance_[t] = illuminate(ctx, (a + b + c) / 3.0f, face_normal);
+                face_radiance_[t] = illuminate(ctx_, (a + b + c) / 3.0f, face_normal);
             }
         }
     });
     triangles_.clear();
     for (std::size_t c = 0; c < triangle_chunks; ++c)
         triangles_.insert(triangles_.end(), chunk_triangles_[c].begin(), chunk_triangles_[c].end());
+
+    varyings_.resize(triangles_.size());
+    parallel(pool_, chunk_count(triangles_.size(), kTriangleGrain), [&](std::size_t chunk) {
+        setup_varyings(chunk * kTriangleGrain, std::min(triangles_.size(), (chunk + 1) * kTriangleGrain), mesh, settings);
+    });
 
     // Bin the screen triangles into bands of rows, so that bands can be drawn in parallel.
     const std::size_t band_count = chunk_count(std::size_t(height), kBandRows);
@@ -94,44 +121,108 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
         for (int b = t.y_min / kBandRows; b <= t.y_max / kBandRows; ++b) bins_[b].push_back(static_cast<std::uint32_t>(i));
     }
 
-    // Raster stage: z-buffer test, then the shading model at each visible pixel.
-    const bool perspective = settings.perspective_correct;
-    parallel(pool_, band_count, [&](std::size_t band) {
-        const int row_begin = static_cast<int>(band) * kBandRows;
-        const int row_end = std::min(height, row_begin + kBandRows);
-        for (std::uint32_t index : bins_[band]) {
-            const ScreenTriangle& t = triangles_[index];
-            const std::uint32_t* vertex = &mesh.indices[3 * t.source];
-            rasterize(t, row_begin, row_end, [&](const Coverage& c) {
-                // 1/w is linear in screen space: it is both the depth and the perspective weight.
-                const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
-                float& depth = depth_[std::size_t(c.y) * width + c.x];
-                if (!(inv_w > depth)) return;
-                depth = inv_w;
-                glm::vec3& out = radiance_.at(c.x, c.y);
-                if (settings.shading == Shading::flat) {
-                    out = face_radiance_[t.source];
-                    return;
-                }
-                // Barycentrics in the source triangle: perspective-correct (weighted by 1/w) or in screen space.
-                glm::vec3 weights(c.l0, c.l1, c.l2);
-                if (perspective) weights = weights * glm::vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]) / inv_w;
-                const glm::vec3 bary = weights.x * t.source_bary[0] + weights.y * t.source_bary[1] + weights.z * t.source_bary[2];
-                if (settings.shading == Shading::gouraud) {
-                    out = bary.x * vertex_radiance_[vertex[0]] + bary.y * vertex_radiance_[vertex[1]] +
-                          bary.z * vertex_radiance_[vertex[2]];
-                    return;
-                }
-                // Phong shading: the interpolated normal, renormalised, and the full equation per pixel.
-                const glm::vec3 p = bary.x * mesh.positions[vertex[0]] + bary.y * mesh.positions[vertex[1]] +
-                                    bary.z * mesh.positions[vertex[2]];
-                const glm::vec3 n = bary.x * mesh.normals[vertex[0]] + bary.y * mesh.normals[vertex[1]] +
-                                    bary.z * mesh.normals[vertex[2]];
-                out = illuminate(ctx, p, unit_or(n, mesh.normals[vertex[0]]));
-            });
+    // Raster stage: each worker draws bands until none is left.
+    std::atomic<std::size_t> next_band{0};
+    parallel(pool_, workers, [&](std::size_t worker) {
+        for (std::size_t band; (band = next_band++) < band_count;) {
+            const int row_begin = static_cast<int>(band) * kBandRows;
+            draw_band(row_begin, std::min(height, row_begin + kBandRows), mesh, settings, scratch_[worker]);
         }
     });
     return radiance_;
+}
+
+void Renderer::setup_varyings(std::size_t first, std::size_t last, const Mesh& mesh, const RenderSettings& settings) {
+    const int attributes = settings.shading == Shading::phong ? 2 : 1;
+    for (std::size_t i = first; i < last; ++i) {
+        const ScreenTriangle& t = triangles_[i];
+        Varyings& v = varyings_[i];
+        if (settings.shading == Shading::flat) {
+            v.base[0] = face_radiance_[t.source];
+            v.d1[0] = v.d2[0] = glm::vec3(0.0f);
+            continue;
+        }
+        const std::uint32_t* vertex = &mesh.indices[3 * t.source];
+        for (int a = 0; a < attributes; ++a) {
+            const std::vector<glm::vec3>& values =
+                settings.shading == Shading::gouraud ? vertex_radiance_ : a == 0 ? mesh.positions : mesh.normals;
+            glm::vec3 at[3];  // the attribute at each screen vertex, from the source triangle's vertices
+            for (int k = 0; k < 3; ++k) {
+                const glm::vec3 b = t.source_bary[k];
+                at[k] = b.x * values[vertex[0]] + b.y * values[vertex[1]] + b.z * values[vertex[2]];
+                if (settings.perspective_correct) at[k] *= t.inv_w[k];
+            }
+            v.base[a] = at[0];
+            v.d1[a] = at[1] - at[0];
+            v.d2[a] = at[2] - at[0];
+        }
+    }
+}
+
+void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings,
+                         BandScratch& s) {
+    const int width = radiance_.width;
+    const std::size_t first = std::size_t(row_begin) * width;
+    const std::size_t pixels = std::size_t(row_end - row_begin) * width;
+    float* const depth = depth_.data() + first;
+    std::fill(depth, depth + pixels, 0.0f);
+    std::fill(s.triangle.begin(), s.triangle.begin() + pixels, kNoTriangle);
+
+    // Visibility pass: the z-buffer, and the winning triangle and barycentrics of each pixel.
+    for (std::uint32_t index : bins_[row_begin / kBandRows]) {
+        const ScreenTriangle& t = triangles_[index];
+        rasterize(t, row_begin, row_end, [&](const Coverage& c) {
+            // 1/w is linear in screen space: it is both the depth and the perspective weight.
+            const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
+            const std::size_t k = std::size_t(c.y - row_begin) * width + c.x;
+            if (!(inv_w > depth[k])) return;
+            depth[k] = inv_w;
+            s.triangle[k] = index;
+            s.l1[k] = c.l1;
+            s.l2[k] = c.l2;
+        });
+    }
+
+    // Shading pass: the shading model once at each visible pixel.
+    const glm::vec3 background(settings.background);
+    glm::vec3* const out = radiance_.pixels.data() + first;
+    s.batch.count = 0;
+    for (std::size_t k = 0; k < pixels; ++k) {
+        const std::uint32_t index = s.triangle[k];
+        if (index == kNoTriangle) {
+            out[k] = background;
+            continue;
+        }
+        const Varyings& v = varyings_[index];
+        if (settings.shading == Shading::flat) {
+            out[k] = v.base[0];
+            continue;
+        }
+        // The varyings at the pixel: the plane in screen space, divided by 1/w if perspective-correct.
+        const float l1 = s.l1[k], l2 = s.l2[k];
+        const float to_world = settings.perspective_correct ? 1.0f / depth[k] : 1.0f;
+        const glm::vec3 first_varying = (v.base[0] + l1 * v.d1[0] + l2 * v.d2[0]) * to_world;
+        if (settings.shading == Shading::gouraud) {
+            out[k] = first_varying;
+            continue;
+        }
+        // Phong shading: the interpolated normal, renormalised (in the batch), and the full equation per pixel.
+        // The normal's scale does not matter, so it skips the division by 1/w.
+        glm::vec3 n = v.base[1] + l1 * v.d1[1] + l2 * v.d2[1];
+        const float n2 = glm::dot(n, n);
+        if (!(n2 > 0.0f && n2 <= FLT_MAX)) n = mesh.normals[mesh.indices[3 * triangles_[index].source]];  // normals cancelled out
+        s.batch_pixel[s.batch.count] = static_cast<std::uint32_t>(first + k);
+        s.batch.push(first_varying, n);
+        if (s.batch.count == ShadingBatch::kCapacity) flush_batch(s);
+    }
+    flush_batch(s);
+}
+
+void Renderer::flush_batch(BandScratch& s) {
+    if (s.batch.count == 0) return;
+    illuminate_batch(ctx_, s.batch);
+    for (int i = 0; i < s.batch.count; ++i) radiance_.pixels[s.batch_pixel[i]] = s.batch.radiance(i);
+    s.batch.count = 0;
 }
 
 Image apply_overflow(const Image& radiance, Overflow overflow) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/illumination.h"
+#include "core/illumination_batch.h"
 #include "core/image.h"
 #include "core/mesh.h"
 #include "core/model.h"
@@ -17,6 +18,12 @@ class ThreadPool;
 // Draws meshes with the seed's shading models over a z-buffer. A Renderer
 // keeps its buffers between frames so that rendering the same size again
 // allocates nothing; it holds no other state.
+//
+// The frame is cut into bands of rows drawn in parallel. Each band is drawn in
+// two passes: a visibility pass rasterises every triangle into the z-buffer and
+// records which triangle won each pixel, then a shading pass evaluates the
+// shading model once per visible pixel, Phong shading in batches of
+// ShadingBatch::kCapacity pixels (docs/BENCHMARKS.md says why).
 class Renderer {
 public:
     explicit Renderer(ThreadPool* pool = nullptr) : pool_(pool) {}
@@ -30,7 +37,28 @@ public:
     const std::vector<float>& depth() const { return depth_; }
 
 private:
+    // One worker's scratch for the band it is drawing: the winning triangle and
+    // its barycentrics per pixel of the band, and the Phong shading batch.
+    struct BandScratch {
+        std::vector<std::uint32_t> triangle;
+        std::vector<float> l1, l2;
+        ShadingBatch batch;
+        std::uint32_t batch_pixel[ShadingBatch::kCapacity];
+    };
+    // What the shading pass interpolates over one screen triangle, as planes in the
+    // screen-space barycentrics l1, l2: value = base + l1 d1 + l2 d2, each already
+    // multiplied by 1/w when interpolation is perspective-correct (then divided by
+    // the pixel's 1/w). Phong: [0] the position P, [1] the normal N; Gouraud: [0]
+    // the radiance; flat: [0] the face's radiance, d1 = d2 = 0.
+    struct Varyings {
+        glm::vec3 base[2], d1[2], d2[2];
+    };
+    void setup_varyings(std::size_t first, std::size_t last, const Mesh& mesh, const RenderSettings& settings);
+    void draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& scratch);
+    void flush_batch(BandScratch& scratch);
+
     ThreadPool* pool_;
+    ShadingContext ctx_;
     Image radiance_;
     std::vector<float> depth_;
     std::vector<glm::vec4> clip_;            // per vertex
@@ -39,6 +67,8 @@ private:
     std::vector<std::vector<ScreenTriangle>> chunk_triangles_;
     std::vector<std::vector<std::uint32_t>> bins_;  // screen triangles per band of rows
     std::vector<ScreenTriangle> triangles_;
+    std::vector<Varyings> varyings_;  // per screen triangle
+    std::vector<BandScratch> scratch_;  // one per worker
 };
 
 // The seed's two answers to intensities above 1: clamp each channel to [0,1],

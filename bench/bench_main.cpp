@@ -1,0 +1,182 @@
+// shadelab_bench: our renderer and Mesa's llvmpipe on the scenes of issue 7, in one run.
+//
+//   shadelab_bench [Google Benchmark flags] [--summary=FILE]
+//
+// Each scene is drawn by `ours/<scene>` (core's Renderer on a pool of one thread per
+// core) and by `llvmpipe/<scene>` (llvmpipe at its default thread count). Before the
+// benchmarks, the same program runs itself once more with LP_NUM_THREADS=1 to time
+// llvmpipe on one thread (llvmpipe reads the variable once per process). At the end
+// it prints a Markdown table: medians and our time divided by llvmpipe's per scene.
+#include "bench/llvmpipe.h"
+#include "bench/scenes.h"
+
+#include "core/renderer.h"
+#include "core/thread_pool.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+namespace shadelab::bench {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// --llvmpipe-child: median milliseconds per supported scene, one "name ms" line each.
+int run_llvmpipe_child() {
+    Llvmpipe gl;
+    for (const BenchScene& scene : all_scenes()) {
+        if (!std::all_of(scene.frames.begin(), scene.frames.end(), Llvmpipe::supports)) continue;
+        for (const Frame& f : scene.frames) gl.draw(f);  // warm up: upload, compile
+        std::vector<double> ms;
+        const auto start = std::chrono::steady_clock::now();
+        while (ms.size() < 5 || (seconds_since(start) < 1.0 && ms.size() < 200)) {
+            const auto t0 = std::chrono::steady_clock::now();
+            for (const Frame& f : scene.frames) gl.draw(f);
+            ms.push_back(seconds_since(t0) * 1e3);
+        }
+        std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+        std::printf("%s %.4f\n", scene.name.c_str(), ms[ms.size() / 2]);
+    }
+    return 0;
+}
+
+std::map<std::string, double> llvmpipe_single_thread(const char* self) {
+    std::map<std::string, double> result;
+    const std::string command = std::string("LP_NUM_THREADS=1 '") + self + "' --llvmpipe-child";
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return result;
+    char name[256];
+    double ms = 0;
+    while (std::fscanf(pipe, "%255s %lf", name, &ms) == 2) result[name] = ms;
+    pclose(pipe);
+    return result;
+}
+
+struct Shared {
+    std::vector<BenchScene> scenes;
+    std::map<std::string, double> covered_pixel_lights;  // per scene: covered pixels x lights, summed over frames
+    ThreadPool pool;
+    Renderer renderer{&pool};
+    std::unique_ptr<Llvmpipe> gl;
+};
+
+void ours(benchmark::State& state, Shared* shared, const BenchScene* scene) {
+    for (auto _ : state)
+        for (const Frame& f : scene->frames) benchmark::DoNotOptimize(shared->renderer.render(f.material, f.scene, *f.mesh));
+    state.counters["covered_px_x_lights"] = shared->covered_pixel_lights[scene->name];
+}
+
+void llvmpipe(benchmark::State& state, Shared* shared, const BenchScene* scene) {
+    for (const Frame& f : scene->frames) shared->gl->draw(f);  // upload and compile outside the timing
+    for (auto _ : state)
+        for (const Frame& f : scene->frames) shared->gl->draw(f);
+}
+
+// Keeps the median (or the only) real time of every benchmark, in milliseconds.
+class SummaryReporter : public benchmark::ConsoleReporter {
+public:
+    std::map<std::string, double> ms;
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& run : runs) {
+            const double t = run.GetAdjustedRealTime() * (run.time_unit == benchmark::kMillisecond ? 1.0 : 1e-3);
+            const std::string name = run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args);
+            if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") ms[name] = t, medians_.insert(name);
+            if (run.run_type == Run::RT_Iteration && !medians_.count(name)) ms[name] = t;
+        }
+        ConsoleReporter::ReportRuns(runs);
+    }
+
+private:
+    std::set<std::string> medians_;
+};
+
+std::string summary_table(const Shared& shared, const SummaryReporter& report, const std::map<std::string, double>& single) {
+    std::ostringstream out;
+    char line[512];
+    out << "| scene | group | ours (ms) | llvmpipe, default threads (ms) | ours / llvmpipe | llvmpipe, 1 thread (ms) | ours / llvmpipe 1 thread | ns per covered pixel x light |\n";
+    out << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    const auto get = [](const std::map<std::string, double>& m, const std::string& k) {
+        const auto it = m.find(k);
+        return it == m.end() ? -1.0 : it->second;
+    };
+    const auto cell = [](double v, const char* format) {
+        char text[64];
+        if (v < 0) return std::string("n/a");
+        std::snprintf(text, sizeof text, format, v);
+        return std::string(text);
+    };
+    for (const BenchScene& scene : shared.scenes) {
+        const double o = get(report.ms, "ours/" + scene.name), g = get(report.ms, "llvmpipe/" + scene.name);
+        const double g1 = get(single, scene.name);
+        const double pl = get(shared.covered_pixel_lights, scene.name);
+        if (o < 0 && g < 0) continue;  // filtered out of this run
+        std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %s | %s |\n", scene.name.c_str(), scene.group.c_str(),
+                      cell(o, "%.3f").c_str(), cell(g, "%.3f").c_str(), cell(o >= 0 && g > 0 ? o / g : -1, "%.3f").c_str(),
+                      cell(g1, "%.3f").c_str(), cell(o >= 0 && g1 > 0 ? o / g1 : -1, "%.3f").c_str(),
+                      cell(o >= 0 && pl > 0 ? o * 1e6 / pl : -1, "%.2f").c_str());
+        out << line;
+    }
+    return out.str();
+}
+
+}  // namespace
+}  // namespace shadelab::bench
+
+int main(int argc, char** argv) {
+    using namespace shadelab;
+    using namespace shadelab::bench;
+    if (argc > 1 && std::strcmp(argv[1], "--llvmpipe-child") == 0) return run_llvmpipe_child();
+    std::string summary_path;
+    std::vector<char*> args;
+    for (int i = 0; i < argc; ++i) {
+        if (std::strncmp(argv[i], "--summary=", 10) == 0) summary_path = argv[i] + 10;
+        else args.push_back(argv[i]);
+    }
+    int count = static_cast<int>(args.size());
+    benchmark::Initialize(&count, args.data());
+
+    std::cerr << "llvmpipe on one thread (LP_NUM_THREADS=1), in a child process...\n";
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::map<std::string, double> single = llvmpipe_single_thread(self.c_str());
+
+    Shared shared;
+    shared.scenes = all_scenes();
+    shared.gl = std::make_unique<Llvmpipe>();
+    for (const BenchScene& scene : shared.scenes) {
+        double covered = 0;
+        for (const Frame& f : scene.frames) {
+            shared.renderer.render(f.material, f.scene, *f.mesh);
+            const auto& depth = shared.renderer.depth();
+            covered += double(std::count_if(depth.begin(), depth.end(), [](float d) { return d > 0.0f; })) *
+                       double(std::max<std::size_t>(1, f.scene.lights.size()));
+        }
+        shared.covered_pixel_lights[scene.name] = covered;
+        benchmark::RegisterBenchmark(("ours/" + scene.name).c_str(), ours, &shared, &scene)
+            ->Unit(benchmark::kMillisecond)->UseRealTime();
+        if (std::all_of(scene.frames.begin(), scene.frames.end(), Llvmpipe::supports))
+            benchmark::RegisterBenchmark(("llvmpipe/" + scene.name).c_str(), llvmpipe, &shared, &scene)
+                ->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
+    SummaryReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::Shutdown();
+
+    const std::string table = summary_table(shared, reporter, single);
+    std::cout << "\nReference: " << shared.gl->renderer_name() << "; our pool: " << shared.pool.size() << " threads\n\n"
+              << table;
+    if (!summary_path.empty()) std::ofstream(summary_path) << table;
+    return 0;
+}

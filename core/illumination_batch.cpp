@@ -1,0 +1,116 @@
+#include "core/illumination_batch.h"
+
+#include "core/fast_pow.h"
+
+#include <cfloat>
+#include <cmath>
+
+namespace shadelab {
+
+namespace {
+
+// The scalar code's normalize_or test: a vector has a direction when its squared
+// length is positive and finite.
+inline bool has_direction(float len2) { return (len2 > 1e-30f) & (len2 <= FLT_MAX); }
+
+// Adds one light's f_att [ Ld kd max(N.L, 0) + Ls ks spec ] to every point.
+// Normals are unit, V is the unit direction to the viewer at each point.
+template <bool kPoint, bool kPhong>
+[[gnu::always_inline]] inline void add_light(const ShadingLight& light, float shininess, ShadingBatch& b,
+                                             const float* vx, const float* vy, const float* vz) {
+    // Per-light constants, hoisted out of the point loop.
+    const float lpx = light.position.x, lpy = light.position.y, lpz = light.position.z;
+    const float dlx = light.to_light.x, dly = light.to_light.y, dlz = light.to_light.z;
+    const float c1 = light.c1, c2 = light.c2, c3 = light.c3;
+    const float dr = light.diffuse.r, dg = light.diffuse.g, db = light.diffuse.b;
+    const float sr = light.specular.r, sg = light.specular.g, sb = light.specular.b;
+    const int count = b.count;
+#pragma omp simd
+    for (int i = 0; i < count; ++i) {
+        const float nx = b.nx[i], ny = b.ny[i], nz = b.nz[i];
+        float lx = dlx, ly = dly, lz = dlz, f_att = 1.0f;
+        if constexpr (kPoint) {
+            const float tx = lpx - b.px[i], ty = lpy - b.py[i], tz = lpz - b.pz[i];
+            const float d2 = tx * tx + ty * ty + tz * tz;
+            const float d = std::sqrt(d2);
+            // A light exactly at the point has no direction: it lights the surface head-on (L = N).
+            const bool directed = has_direction(d2);
+            lx = directed ? tx / d : nx;
+            ly = directed ? ty / d : ny;
+            lz = directed ? tz / d : nz;
+            // f_att = min(1 / (c1 + c2 d + c3 d^2), 1); a zero denominator gives 1.
+            const float denominator = c1 + c2 * d + c3 * d * d;
+            f_att = denominator > 1.0f ? 1.0f / denominator : 1.0f;
+        }
+        const float n_dot_l = nx * lx + ny * ly + nz * lz;
+        float spec_cos;
+        if constexpr (kPhong) {
+            // R.V with R = 2 (N.L) N - L
+            const float rx = 2.0f * n_dot_l * nx - lx, ry = 2.0f * n_dot_l * ny - ly, rz = 2.0f * n_dot_l * nz - lz;
+            spec_cos = rx * vx[i] + ry * vy[i] + rz * vz[i];
+        } else {
+            // N.H with H = (L + V) / |L + V|, the zero vector when L = -V
+            const float hx = lx + vx[i], hy = ly + vy[i], hz = lz + vz[i];
+            const float h2 = hx * hx + hy * hy + hz * hz;
+            const float h = std::sqrt(h2);
+            spec_cos = has_direction(h2) ? (nx * hx + ny * hy + nz * hz) / h : 0.0f;
+        }
+        // No diffuse and no specular where N.L <= 0; spec = max(cos, 0)^n.
+        const bool lit = n_dot_l > 0.0f;
+        const float diffuse = lit ? f_att * n_dot_l : 0.0f;
+        const float power = fast_pow(spec_cos, shininess);
+        const float specular = (lit & (spec_cos > 0.0f)) ? f_att * power : 0.0f;
+        b.r[i] += diffuse * dr + specular * sr;
+        b.g[i] += diffuse * dg + specular * sg;
+        b.b[i] += diffuse * db + specular * sb;
+    }
+}
+
+template <bool kPhong>
+[[gnu::always_inline]] inline void add_lights(const ShadingContext& ctx, ShadingBatch& b, const float* vx,
+                                              const float* vy, const float* vz) {
+    for (const ShadingLight& light : ctx.lights) {
+        if (light.type == LightType::point)
+            add_light<true, kPhong>(light, ctx.shininess, b, vx, vy, vz);
+        else
+            add_light<false, kPhong>(light, ctx.shininess, b, vx, vy, vz);
+    }
+}
+
+}  // namespace
+
+// Compiled three times; the dynamic loader picks the widest the CPU runs (GCC
+// function multi-versioning), so the binary stays portable to any x86-64.
+[[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
+void illuminate_batch(const ShadingContext& ctx, ShadingBatch& b) {
+    constexpr int kCapacity = ShadingBatch::kCapacity;
+    alignas(64) float vx[kCapacity], vy[kCapacity], vz[kCapacity];
+    const int count = b.count;
+    const float ex = ctx.eye.x, ey = ctx.eye.y, ez = ctx.eye.z;
+    const float ix = ctx.to_viewer.x, iy = ctx.to_viewer.y, iz = ctx.to_viewer.z;
+    const bool local = ctx.viewer == Viewer::local;
+    const float ar = ctx.ambient.r, ag = ctx.ambient.g, ab = ctx.ambient.b;
+#pragma omp simd
+    for (int i = 0; i < count; ++i) {
+        // Renormalise N.
+        const float nx = b.nx[i], ny = b.ny[i], nz = b.nz[i];
+        const float n = std::sqrt(nx * nx + ny * ny + nz * nz);
+        b.nx[i] = nx / n, b.ny[i] = ny / n, b.nz[i] = nz / n;
+        // V = normalize(eye - P) for a local viewer, else the constant direction to the camera.
+        const float tx = ex - b.px[i], ty = ey - b.py[i], tz = ez - b.pz[i];
+        const float t2 = tx * tx + ty * ty + tz * tz;
+        const float t = std::sqrt(t2);
+        const bool toward_eye = local & has_direction(t2);
+        vx[i] = toward_eye ? tx / t : ix;
+        vy[i] = toward_eye ? ty / t : iy;
+        vz[i] = toward_eye ? tz / t : iz;
+        // The ambient term La ka.
+        b.r[i] = ar, b.g[i] = ag, b.b[i] = ab;
+    }
+    if (ctx.specular_model == SpecularModel::phong)
+        add_lights<true>(ctx, b, vx, vy, vz);
+    else
+        add_lights<false>(ctx, b, vx, vy, vz);
+}
+
+}  // namespace shadelab
