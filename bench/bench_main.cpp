@@ -1,7 +1,8 @@
 // shadelab_bench: our renderer and Mesa's llvmpipe on the scenes of issue 7, in one run.
 //
-//   shadelab_bench [Google Benchmark flags] [--summary=FILE]
+//   shadelab_bench [Google Benchmark flags] [--summary=FILE] [--ours-only]
 //
+// --ours-only skips llvmpipe (for profiling our renderer).
 // Each scene is drawn by `ours/<scene>` (core's Renderer on a pool of one thread per
 // core) and by `llvmpipe/<scene>` (llvmpipe at its default thread count). Before the
 // benchmarks, the same program runs itself once more with LP_NUM_THREADS=1 to time
@@ -140,21 +141,25 @@ int main(int argc, char** argv) {
     using namespace shadelab::bench;
     if (argc > 1 && std::strcmp(argv[1], "--llvmpipe-child") == 0) return run_llvmpipe_child();
     std::string summary_path;
+    bool with_llvmpipe = true;
     std::vector<char*> args;
     for (int i = 0; i < argc; ++i) {
         if (std::strncmp(argv[i], "--summary=", 10) == 0) summary_path = argv[i] + 10;
+        else if (std::strcmp(argv[i], "--ours-only") == 0) with_llvmpipe = false;
         else args.push_back(argv[i]);
     }
     int count = static_cast<int>(args.size());
     benchmark::Initialize(&count, args.data());
 
-    std::cerr << "llvmpipe on one thread (LP_NUM_THREADS=1), in a child process...\n";
-    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
-    const std::map<std::string, double> single = llvmpipe_single_thread(self.c_str());
+    std::map<std::string, double> single;
+    if (with_llvmpipe) {
+        std::cerr << "llvmpipe on one thread (LP_NUM_THREADS=1), in a child process...\n";
+        single = llvmpipe_single_thread(std::filesystem::read_symlink("/proc/self/exe").c_str());
+    }
 
     Shared shared;
     shared.scenes = all_scenes();
-    shared.gl = std::make_unique<Llvmpipe>();
+    if (with_llvmpipe) shared.gl = std::make_unique<Llvmpipe>();
     for (const BenchScene& scene : shared.scenes) {
         double covered = 0;
         for (const Frame& f : scene.frames) {
@@ -165,17 +170,17 @@ int main(int argc, char** argv) {
         }
         shared.covered_pixel_lights[scene.name] = covered;
         benchmark::RegisterBenchmark(("ours/" + scene.name).c_str(), ours, &shared, &scene)
-            ->Unit(benchmark::kMillisecond)->UseRealTime();
-        if (std::all_of(scene.frames.begin(), scene.frames.end(), Llvmpipe::supports))
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+        if (with_llvmpipe && std::all_of(scene.frames.begin(), scene.frames.end(), Llvmpipe::supports))
             benchmark::RegisterBenchmark(("llvmpipe/" + scene.name).c_str(), llvmpipe, &shared, &scene)
-                ->Unit(benchmark::kMillisecond)->UseRealTime();
+                ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     }
     SummaryReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
     benchmark::Shutdown();
 
     const std::string table = summary_table(shared, reporter, single);
-    std::cout << "\nReference: " << shared.gl->renderer_name() << "; our pool: " << shared.pool.size() << " threads\n\n"
+    std::cout << "\nReference: " << (shared.gl ? shared.gl->renderer_name() : "none") << "; our pool: " << shared.pool.size() << " threads\n\n"
               << table;
     if (!summary_path.empty()) std::ofstream(summary_path) << table;
     return 0;

@@ -32,12 +32,12 @@ template <bool kPoint, bool kPhong>
         if constexpr (kPoint) {
             const float tx = lpx - b.px[i], ty = lpy - b.py[i], tz = lpz - b.pz[i];
             const float d2 = tx * tx + ty * ty + tz * tz;
-            const float d = std::sqrt(d2);
+            const float d = std::sqrt(d2), inv_d = 1.0f / d;
             // A light exactly at the point has no direction: it lights the surface head-on (L = N).
             const bool directed = has_direction(d2);
-            lx = directed ? tx / d : nx;
-            ly = directed ? ty / d : ny;
-            lz = directed ? tz / d : nz;
+            lx = directed ? tx * inv_d : nx;
+            ly = directed ? ty * inv_d : ny;
+            lz = directed ? tz * inv_d : nz;
             // f_att = min(1 / (c1 + c2 d + c3 d^2), 1); a zero denominator gives 1.
             const float denominator = c1 + c2 * d + c3 * d * d;
             f_att = denominator > 1.0f ? 1.0f / denominator : 1.0f;
@@ -94,16 +94,16 @@ void illuminate_batch(const ShadingContext& ctx, ShadingBatch& b) {
     for (int i = 0; i < count; ++i) {
         // Renormalise N.
         const float nx = b.nx[i], ny = b.ny[i], nz = b.nz[i];
-        const float n = std::sqrt(nx * nx + ny * ny + nz * nz);
-        b.nx[i] = nx / n, b.ny[i] = ny / n, b.nz[i] = nz / n;
+        const float inv_n = 1.0f / std::sqrt(nx * nx + ny * ny + nz * nz);
+        b.nx[i] = nx * inv_n, b.ny[i] = ny * inv_n, b.nz[i] = nz * inv_n;
         // V = normalize(eye - P) for a local viewer, else the constant direction to the camera.
         const float tx = ex - b.px[i], ty = ey - b.py[i], tz = ez - b.pz[i];
         const float t2 = tx * tx + ty * ty + tz * tz;
-        const float t = std::sqrt(t2);
+        const float inv_t = 1.0f / std::sqrt(t2);
         const bool toward_eye = local & has_direction(t2);
-        vx[i] = toward_eye ? tx / t : ix;
-        vy[i] = toward_eye ? ty / t : iy;
-        vz[i] = toward_eye ? tz / t : iz;
+        vx[i] = toward_eye ? tx * inv_t : ix;
+        vy[i] = toward_eye ? ty * inv_t : iy;
+        vz[i] = toward_eye ? tz * inv_t : iz;
         // The ambient term La ka.
         b.r[i] = ar, b.g[i] = ag, b.b[i] = ab;
     }

@@ -73,8 +73,9 @@ void setup_triangle(const glm::vec4 clip[3], std::uint32_t source, int width, in
         inv_w[i] = 1.0f / c.w;
         const double x = (static_cast<double>(c.x) * inv_w[i] + 1.0) * 0.5 * width;
         const double y = (1.0 - static_cast<double>(c.y) * inv_w[i]) * 0.5 * height;
-        sx[i] = std::llround(x * kSubpixel);
-        sy[i] = std::llround(y * kSubpixel);
+        // Round to the nearest subpixel (llrint inlines to one instruction; raster.cpp is built without errno).
+        sx[i] = std::llrint(x * kSubpixel);
+        sy[i] = std::llrint(y * kSubpixel);
     }
 
     // Fan-triangulate the clipped polygon.

@@ -18,7 +18,6 @@ namespace {
 constexpr int kBandRows = 16;               // rows per unit of parallel raster work
 constexpr std::size_t kVertexGrain = 4096;  // vertices per unit of parallel vertex work
 constexpr std::size_t kTriangleGrain = 8192;
-constexpr std::uint32_t kNoTriangle = ~std::uint32_t{0};
 
 // Runs body(i) for i in [0, count), on the pool when there is one. The body is
 // passed by reference so that no std::function allocates per frame.
@@ -58,9 +57,9 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     if (scratch_.size() != workers) {
         scratch_.resize(workers);
         for (BandScratch& s : scratch_) {
-            s.triangle.resize(std::size_t(kBandRows) * width);
-            s.l1.resize(s.triangle.size());
-            s.l2.resize(s.triangle.size());
+            s.primitive.resize(std::size_t(kBandRows) * width);
+            s.l1.resize(s.primitive.size());
+            s.l2.resize(s.primitive.size());
         }
     }
 
@@ -85,41 +84,41 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     // Primitive stage: clip, project and cull each triangle; flat shading's one
     // evaluation per polygon at its centroid with the face normal.
     const std::size_t triangle_chunks = chunk_count(triangle_count, kTriangleGrain);
-    if (chunk_triangles_.size() < triangle_chunks) chunk_triangles_.resize(triangle_chunks);
+    if (chunk_primitives_.size() < triangle_chunks) {
+        chunk_primitives_.resize(triangle_chunks);
+        chunk_pieces_.resize(triangle_chunks);
+    }
     if (settings.shading == Shading::flat) face_radiance_.resize(triangle_count);
     parallel(pool_, triangle_chunks, [&](std::size_t chunk) {
-        std::vector<ScreenTriangle>& out = chunk_triangles_[chunk];
+        std::vector<ScreenTriangle>& pieces = chunk_pieces_[chunk];
+        std::vector<Primitive>& out = chunk_primitives_[chunk];
         out.clear();
         const std::size_t end = std::min(triangle_count, (chunk + 1) * kTriangleGrain);
         for (std::size_t t = chunk * kTriangleGrain; t < end; ++t) {
             const std::uint32_t* index = &mesh.indices[3 * t];
             const glm::vec4 clip[3] = {clip_[index[0]], clip_[index[1]], clip_[index[2]]};
-            const std::size_t before = out.size();
-            setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, out);
-            if (settings.shading == Shading::flat && out.size() != before) {
+            pieces.clear();
+            setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, pieces);
+            if (pieces.empty()) continue;
+            if (settings.shading == Shading::flat) {
                 const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
                 const glm::vec3 face_normal = unit_or(glm::cross(b - a, c - a), mesh.normals[index[0]]);
                 face_radiance_[t] = illuminate(ctx_, (a + b + c) / 3.0f, face_normal);
             }
+            for (const ScreenTriangle& piece : pieces) {
+                out.push_back({piece, {}});
+                setup_varyings(piece, out.back().varyings, mesh, settings);
+            }
         }
-    });
-    triangles_.clear();
-    for (std::size_t c = 0; c < triangle_chunks; ++c)
-        triangles_.insert(triangles_.end(), chunk_triangles_[c].begin(), chunk_triangles_[c].end());
-
-    varyings_.resize(triangles_.size());
-    parallel(pool_, chunk_count(triangles_.size(), kTriangleGrain), [&](std::size_t chunk) {
-        setup_varyings(chunk * kTriangleGrain, std::min(triangles_.size(), (chunk + 1) * kTriangleGrain), mesh, settings);
     });
 
     // Bin the screen triangles into bands of rows, so that bands can be drawn in parallel.
     const std::size_t band_count = chunk_count(std::size_t(height), kBandRows);
     if (bins_.size() < band_count) bins_.resize(band_count);
     for (std::size_t b = 0; b < band_count; ++b) bins_[b].clear();
-    for (std::size_t i = 0; i < triangles_.size(); ++i) {
-        const ScreenTriangle& t = triangles_[i];
-        for (int b = t.y_min / kBandRows; b <= t.y_max / kBandRows; ++b) bins_[b].push_back(static_cast<std::uint32_t>(i));
-    }
+    for (std::size_t c = 0; c < triangle_chunks; ++c)
+        for (const Primitive& p : chunk_primitives_[c])
+            for (int b = p.triangle.y_min / kBandRows; b <= p.triangle.y_max / kBandRows; ++b) bins_[b].push_back(&p);
 
     // Raster stage: each worker draws bands until none is left.
     std::atomic<std::size_t> next_band{0};
@@ -132,30 +131,27 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     return radiance_;
 }
 
-void Renderer::setup_varyings(std::size_t first, std::size_t last, const Mesh& mesh, const RenderSettings& settings) {
+void Renderer::setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& mesh,
+                              const RenderSettings& settings) const {
+    if (settings.shading == Shading::flat) {
+        v.base[0] = face_radiance_[t.source];
+        v.d1[0] = v.d2[0] = glm::vec3(0.0f);
+        return;
+    }
     const int attributes = settings.shading == Shading::phong ? 2 : 1;
-    for (std::size_t i = first; i < last; ++i) {
-        const ScreenTriangle& t = triangles_[i];
-        Varyings& v = varyings_[i];
-        if (settings.shading == Shading::flat) {
-            v.base[0] = face_radiance_[t.source];
-            v.d1[0] = v.d2[0] = glm::vec3(0.0f);
-            continue;
+    const std::uint32_t* vertex = &mesh.indices[3 * t.source];
+    for (int a = 0; a < attributes; ++a) {
+        const std::vector<glm::vec3>& values =
+            settings.shading == Shading::gouraud ? vertex_radiance_ : a == 0 ? mesh.positions : mesh.normals;
+        glm::vec3 at[3];  // the attribute at each screen vertex, from the source triangle's vertices
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec3 b = t.source_bary[k];
+            at[k] = b.x * values[vertex[0]] + b.y * values[vertex[1]] + b.z * values[vertex[2]];
+            if (settings.perspective_correct) at[k] *= t.inv_w[k];
         }
-        const std::uint32_t* vertex = &mesh.indices[3 * t.source];
-        for (int a = 0; a < attributes; ++a) {
-            const std::vector<glm::vec3>& values =
-                settings.shading == Shading::gouraud ? vertex_radiance_ : a == 0 ? mesh.positions : mesh.normals;
-            glm::vec3 at[3];  // the attribute at each screen vertex, from the source triangle's vertices
-            for (int k = 0; k < 3; ++k) {
-                const glm::vec3 b = t.source_bary[k];
-                at[k] = b.x * values[vertex[0]] + b.y * values[vertex[1]] + b.z * values[vertex[2]];
-                if (settings.perspective_correct) at[k] *= t.inv_w[k];
-            }
-            v.base[a] = at[0];
-            v.d1[a] = at[1] - at[0];
-            v.d2[a] = at[2] - at[0];
-        }
+        v.base[a] = at[0];
+        v.d1[a] = at[1] - at[0];
+        v.d2[a] = at[2] - at[0];
     }
 }
 
@@ -166,55 +162,77 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
     const std::size_t pixels = std::size_t(row_end - row_begin) * width;
     float* const depth = depth_.data() + first;
     std::fill(depth, depth + pixels, 0.0f);
-    std::fill(s.triangle.begin(), s.triangle.begin() + pixels, kNoTriangle);
+    std::fill(s.primitive.begin(), s.primitive.begin() + pixels, nullptr);
 
     // Visibility pass: the z-buffer, and the winning triangle and barycentrics of each pixel.
-    for (std::uint32_t index : bins_[row_begin / kBandRows]) {
-        const ScreenTriangle& t = triangles_[index];
+    for (const Primitive* primitive : bins_[row_begin / kBandRows]) {
+        const ScreenTriangle& t = primitive->triangle;
         rasterize(t, row_begin, row_end, [&](const Coverage& c) {
             // 1/w is linear in screen space: it is both the depth and the perspective weight.
             const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
             const std::size_t k = std::size_t(c.y - row_begin) * width + c.x;
             if (!(inv_w > depth[k])) return;
             depth[k] = inv_w;
-            s.triangle[k] = index;
+            s.primitive[k] = primitive;
             s.l1[k] = c.l1;
             s.l2[k] = c.l2;
         });
     }
 
-    // Shading pass: the shading model once at each visible pixel.
+    // Shading pass: the shading model once at each visible pixel. The varyings at a
+    // pixel are their plane in screen space, divided by 1/w if perspective-correct.
     const glm::vec3 background(settings.background);
     glm::vec3* const out = radiance_.pixels.data() + first;
-    s.batch.count = 0;
+    const Primitive* const* const winner = s.primitive.data();
+    const float* const l1s = s.l1.data();
+    const float* const l2s = s.l2.data();
+    const bool perspective = settings.perspective_correct;
+    if (settings.shading != Shading::phong) {
+        const bool flat = settings.shading == Shading::flat;
+        for (std::size_t k = 0; k < pixels; ++k) {
+            const Primitive* primitive = winner[k];
+            if (!primitive) {
+                out[k] = background;
+                continue;
+            }
+            const Varyings& v = primitive->varyings;
+            // flat: the face's radiance; Gouraud: the interpolated vertex radiance.
+            out[k] = flat ? v.base[0] : (v.base[0] + l1s[k] * v.d1[0] + l2s[k] * v.d2[0]) * (perspective ? 1.0f / depth[k] : 1.0f);
+        }
+        return;
+    }
+    // Phong shading: the interpolated position and normal (renormalised in the batch), and
+    // the full equation per pixel, in batches. The normal's scale does not matter, so it
+    // skips the division by 1/w.
+    ShadingBatch& batch = s.batch;
+    int count = 0;
     for (std::size_t k = 0; k < pixels; ++k) {
-        const std::uint32_t index = s.triangle[k];
-        if (index == kNoTriangle) {
+        const Primitive* primitive = winner[k];
+        if (!primitive) {
             out[k] = background;
             continue;
         }
-        const Varyings& v = varyings_[index];
-        if (settings.shading == Shading::flat) {
-            out[k] = v.base[0];
-            continue;
-        }
-        // The varyings at the pixel: the plane in screen space, divided by 1/w if perspective-correct.
-        const float l1 = s.l1[k], l2 = s.l2[k];
-        const float to_world = settings.perspective_correct ? 1.0f / depth[k] : 1.0f;
-        const glm::vec3 first_varying = (v.base[0] + l1 * v.d1[0] + l2 * v.d2[0]) * to_world;
-        if (settings.shading == Shading::gouraud) {
-            out[k] = first_varying;
-            continue;
-        }
-        // Phong shading: the interpolated normal, renormalised (in the batch), and the full equation per pixel.
-        // The normal's scale does not matter, so it skips the division by 1/w.
-        glm::vec3 n = v.base[1] + l1 * v.d1[1] + l2 * v.d2[1];
+        const Varyings& v = primitive->varyings;
+        const float l1 = l1s[k], l2 = l2s[k];
+        const float to_world = perspective ? 1.0f / depth[k] : 1.0f;
+        batch.px[count] = (v.base[0].x + l1 * v.d1[0].x + l2 * v.d2[0].x) * to_world;
+        batch.py[count] = (v.base[0].y + l1 * v.d1[0].y + l2 * v.d2[0].y) * to_world;
+        batch.pz[count] = (v.base[0].z + l1 * v.d1[0].z + l2 * v.d2[0].z) * to_world;
+        glm::vec3 n(v.base[1].x + l1 * v.d1[1].x + l2 * v.d2[1].x, v.base[1].y + l1 * v.d1[1].y + l2 * v.d2[1].y,
+                    v.base[1].z + l1 * v.d1[1].z + l2 * v.d2[1].z);
         const float n2 = glm::dot(n, n);
-        if (!(n2 > 0.0f && n2 <= FLT_MAX)) n = mesh.normals[mesh.indices[3 * triangles_[index].source]];  // normals cancelled out
-        s.batch_pixel[s.batch.count] = static_cast<std::uint32_t>(first + k);
-        s.batch.push(first_varying, n);
-        if (s.batch.count == ShadingBatch::kCapacity) flush_batch(s);
+        if (!(n2 > 0.0f && n2 <= FLT_MAX)) n = mesh.normals[mesh.indices[3 * primitive->triangle.source]];  // normals cancelled out
+        batch.nx[count] = n.x;
+        batch.ny[count] = n.y;
+        batch.nz[count] = n.z;
+        s.batch_pixel[count] = static_cast<std::uint32_t>(first + k);
+        if (++count == ShadingBatch::kCapacity) {
+            batch.count = count;
+            flush_batch(s);
+            count = 0;
+        }
     }
+    batch.count = count;
     flush_batch(s);
 }
 

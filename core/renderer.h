@@ -37,14 +37,6 @@ public:
     const std::vector<float>& depth() const { return depth_; }
 
 private:
-    // One worker's scratch for the band it is drawing: the winning triangle and
-    // its barycentrics per pixel of the band, and the Phong shading batch.
-    struct BandScratch {
-        std::vector<std::uint32_t> triangle;
-        std::vector<float> l1, l2;
-        ShadingBatch batch;
-        std::uint32_t batch_pixel[ShadingBatch::kCapacity];
-    };
     // What the shading pass interpolates over one screen triangle, as planes in the
     // screen-space barycentrics l1, l2: value = base + l1 d1 + l2 d2, each already
     // multiplied by 1/w when interpolation is perspective-correct (then divided by
@@ -53,7 +45,19 @@ private:
     struct Varyings {
         glm::vec3 base[2], d1[2], d2[2];
     };
-    void setup_varyings(std::size_t first, std::size_t last, const Mesh& mesh, const RenderSettings& settings);
+    struct Primitive {
+        ScreenTriangle triangle;
+        Varyings varyings;
+    };
+    // One worker's scratch for the band it is drawing: the winning triangle and
+    // its barycentrics per pixel of the band, and the Phong shading batch.
+    struct BandScratch {
+        std::vector<const Primitive*> primitive;  // nullptr: no surface
+        std::vector<float> l1, l2;
+        ShadingBatch batch;
+        std::uint32_t batch_pixel[ShadingBatch::kCapacity];
+    };
+    void setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& mesh, const RenderSettings& settings) const;
     void draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& scratch);
     void flush_batch(BandScratch& scratch);
 
@@ -64,10 +68,9 @@ private:
     std::vector<glm::vec4> clip_;            // per vertex
     std::vector<glm::vec3> vertex_radiance_; // per vertex, Gouraud
     std::vector<glm::vec3> face_radiance_;   // per triangle, flat
-    std::vector<std::vector<ScreenTriangle>> chunk_triangles_;
-    std::vector<std::vector<std::uint32_t>> bins_;  // screen triangles per band of rows
-    std::vector<ScreenTriangle> triangles_;
-    std::vector<Varyings> varyings_;  // per screen triangle
+    std::vector<std::vector<ScreenTriangle>> chunk_pieces_;   // setup_triangle's output, per chunk of triangles
+    std::vector<std::vector<Primitive>> chunk_primitives_;    // per chunk of triangles, in mesh order
+    std::vector<std::vector<const Primitive*>> bins_;         // per band of rows, in mesh order
     std::vector<BandScratch> scratch_;  // one per worker
 };
 
