@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -35,33 +36,49 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double process_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+}
+
 // --llvmpipe-child: median milliseconds per supported scene, one "name ms" line each.
 int run_llvmpipe_child() {
     Llvmpipe gl;
     for (const BenchScene& scene : all_scenes()) {
         if (!std::all_of(scene.frames.begin(), scene.frames.end(), Llvmpipe::supports)) continue;
         for (const Frame& f : scene.frames) gl.draw(f);  // warm up: upload, compile
-        std::vector<double> ms;
+        std::vector<double> ms, cpu_ms;
         const auto start = std::chrono::steady_clock::now();
         while (ms.size() < 5 || (seconds_since(start) < 1.0 && ms.size() < 200)) {
             const auto t0 = std::chrono::steady_clock::now();
+            const double c0 = process_cpu_ms();
             for (const Frame& f : scene.frames) gl.draw(f);
             ms.push_back(seconds_since(t0) * 1e3);
+            cpu_ms.push_back(process_cpu_ms() - c0);
         }
-        std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-        std::printf("%s %.4f\n", scene.name.c_str(), ms[ms.size() / 2]);
+        std::printf("%s %.4f %.4f\n", scene.name.c_str(), median(ms), median(cpu_ms));
     }
     return 0;
 }
 
-std::map<std::string, double> llvmpipe_single_thread(const char* self) {
-    std::map<std::string, double> result;
+struct Timing {
+    double wall_ms = -1, cpu_ms = -1;
+};
+
+std::map<std::string, Timing> llvmpipe_single_thread(const char* self) {
+    std::map<std::string, Timing> result;
     const std::string command = std::string("LP_NUM_THREADS=1 '") + self + "' --llvmpipe-child";
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return result;
     char name[256];
-    double ms = 0;
-    while (std::fscanf(pipe, "%255s %lf", name, &ms) == 2) result[name] = ms;
+    double ms = 0, cpu = 0;
+    while (std::fscanf(pipe, "%255s %lf %lf", name, &ms, &cpu) == 3) result[name] = {ms, cpu};
     pclose(pipe);
     return result;
 }
@@ -89,10 +106,11 @@ void llvmpipe(benchmark::State& state, Shared* shared, const BenchScene* scene) 
 // Keeps the median (or the only) real time of every benchmark, in milliseconds.
 class SummaryReporter : public benchmark::ConsoleReporter {
 public:
-    std::map<std::string, double> ms;
+    std::map<std::string, Timing> ms;
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& run : runs) {
-            const double t = run.GetAdjustedRealTime() * (run.time_unit == benchmark::kMillisecond ? 1.0 : 1e-3);
+            const double unit = run.time_unit == benchmark::kMillisecond ? 1.0 : 1e-3;
+            const Timing t{run.GetAdjustedRealTime() * unit, run.GetAdjustedCPUTime() * unit};
             const std::string name = run.run_name.function_name + (run.run_name.args.empty() ? "" : "/" + run.run_name.args);
             if (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median") ms[name] = t, medians_.insert(name);
             if (run.run_type == Run::RT_Iteration && !medians_.count(name)) ms[name] = t;
@@ -104,31 +122,35 @@ private:
     std::set<std::string> medians_;
 };
 
-std::string summary_table(const Shared& shared, const SummaryReporter& report, const std::map<std::string, double>& single) {
+// The Markdown table of docs/BENCHMARKS.md: wall-clock medians, process CPU time
+// (all threads) and the headline ratios, ours / llvmpipe.
+std::string summary_table(const Shared& shared, const SummaryReporter& report, const std::map<std::string, Timing>& single) {
     std::ostringstream out;
-    char line[512];
-    out << "| scene | group | ours (ms) | llvmpipe, default threads (ms) | ours / llvmpipe | llvmpipe, 1 thread (ms) | ours / llvmpipe 1 thread | ns per covered pixel x light |\n";
-    out << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: |\n";
-    const auto get = [](const std::map<std::string, double>& m, const std::string& k) {
+    out << "| scene | ours (ms) | llvmpipe (ms) | **ours / llvmpipe** | llvmpipe 1 thread (ms) | ours / llvmpipe 1 thread "
+           "| ours CPU (ms) | llvmpipe CPU (ms) | CPU ratio | ns per covered pixel x light |\n";
+    out << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    const auto get = [](const std::map<std::string, Timing>& m, const std::string& k) {
         const auto it = m.find(k);
-        return it == m.end() ? -1.0 : it->second;
+        return it == m.end() ? Timing{} : it->second;
     };
     const auto cell = [](double v, const char* format) {
         char text[64];
-        if (v < 0) return std::string("n/a");
+        if (!(v >= 0)) return std::string("n/a");
         std::snprintf(text, sizeof text, format, v);
         return std::string(text);
     };
+    const auto ratio = [](double a, double b) { return a >= 0 && b > 0 ? a / b : -1.0; };
     for (const BenchScene& scene : shared.scenes) {
-        const double o = get(report.ms, "ours/" + scene.name), g = get(report.ms, "llvmpipe/" + scene.name);
-        const double g1 = get(single, scene.name);
-        const double pl = get(shared.covered_pixel_lights, scene.name);
-        if (o < 0 && g < 0) continue;  // filtered out of this run
-        std::snprintf(line, sizeof line, "| %s | %s | %s | %s | %s | %s | %s | %s |\n", scene.name.c_str(), scene.group.c_str(),
-                      cell(o, "%.3f").c_str(), cell(g, "%.3f").c_str(), cell(o >= 0 && g > 0 ? o / g : -1, "%.3f").c_str(),
-                      cell(g1, "%.3f").c_str(), cell(o >= 0 && g1 > 0 ? o / g1 : -1, "%.3f").c_str(),
-                      cell(o >= 0 && pl > 0 ? o * 1e6 / pl : -1, "%.2f").c_str());
-        out << line;
+        const Timing o = get(report.ms, "ours/" + scene.name), g = get(report.ms, "llvmpipe/" + scene.name);
+        const Timing g1 = get(single, scene.name);
+        if (o.wall_ms < 0 && g.wall_ms < 0) continue;  // filtered out of this run
+        const auto it = shared.covered_pixel_lights.find(scene.name);
+        const double pl = it == shared.covered_pixel_lights.end() ? -1 : it->second;
+        out << "| " << scene.name << " | " << cell(o.wall_ms, "%.3f") << " | " << cell(g.wall_ms, "%.3f") << " | **"
+            << cell(ratio(o.wall_ms, g.wall_ms), "%.3f") << "** | " << cell(g1.wall_ms, "%.3f") << " | "
+            << cell(ratio(o.wall_ms, g1.wall_ms), "%.3f") << " | " << cell(o.cpu_ms, "%.3f") << " | "
+            << cell(g.cpu_ms, "%.3f") << " | " << cell(ratio(o.cpu_ms, g.cpu_ms), "%.3f") << " | "
+            << cell(pl > 0 && o.wall_ms >= 0 ? o.wall_ms * 1e6 / pl : -1, "%.2f") << " |\n";
     }
     return out.str();
 }
@@ -151,7 +173,7 @@ int main(int argc, char** argv) {
     int count = static_cast<int>(args.size());
     benchmark::Initialize(&count, args.data());
 
-    std::map<std::string, double> single;
+    std::map<std::string, Timing> single;
     if (with_llvmpipe) {
         std::cerr << "llvmpipe on one thread (LP_NUM_THREADS=1), in a child process...\n";
         single = llvmpipe_single_thread(std::filesystem::read_symlink("/proc/self/exe").c_str());
