@@ -51,6 +51,8 @@ foreach(_dir IN LISTS _oiio_includes)
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 find_package(CLI11 CONFIG REQUIRED)
+# MTL parsing (core/mtl_io.cpp); the double build keeps colours at double precision.
+find_package(tinyobjloader CONFIG REQUIRED)
 
 add_subdirectory(core)
 if(SHADELAB_FUZZ)

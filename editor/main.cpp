@@ -11,6 +11,8 @@ int main(int argc, char** argv) {
     int exit_code = kExitOk;
     add_render_command(app, exit_code);
     add_preset_command(app, exit_code);
+    add_import_command(app, exit_code);
+    add_export_mtl_command(app, exit_code);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -1,0 +1,22 @@
+// The formats `shadelab import FILE` reads, chosen by FILE's extension.
+//
+// To add a format: write `int import_<format>(const ImportRequest&)` in its own
+// editor/commands/import_<format>.cpp (print what it made, return an exit code
+// of commands.h), declare it here, and add one row to kImporters in
+// import_command.cpp.
+#pragma once
+
+#include <string>
+
+namespace shadelab::cli {
+
+struct ImportRequest {
+    std::string input;       // the file to import
+    std::string output_dir;  // where the presets go; empty: the user library
+    bool force = false;      // replace presets that already exist (keeping a .bak)
+};
+
+// Wavefront .mtl: one material preset per newmtl (editor/commands/import_mtl.cpp).
+int import_mtl(const ImportRequest& request);
+
+}  // namespace shadelab::cli
