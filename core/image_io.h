@@ -4,6 +4,8 @@
 #include "core/image.h"
 
 #include <filesystem>
+#include <string_view>
+#include <vector>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -25,12 +27,41 @@ struct ImageWriteOptions {
 };
 
 // Writes atomically: a temporary file beside `path`, then a rename, so an
-// existing file is replaced whole or left as it was. Throws ImageIoError.
+// existing file is replaced whole or left as it was. A device or a pipe
+// (/dev/null) is written straight, as PNG unless its name has an extension.
+// Throws ImageIoError.
 void write_image(const std::filesystem::path& path, const Image& image, const ImageWriteOptions& options = {});
 
 // Reads any format OpenImageIO reads, as floats in the file's own scale
 // (8-bit 255 reads as 1.0). Throws ImageIoError.
 Image read_image(const std::filesystem::path& path);
+
+// True for the integer formats write_image writes with 16 bits when asked (PNG, TIFF).
+bool supports_16_bits(const std::filesystem::path& path);
+
+// True when OpenImageIO has a writer for the file's extension.
+bool can_write_format(const std::filesystem::path& path);
+
+// True for formats whose files keep write_image's preset metadata on reading
+// (PNG and OpenEXR; TIFF, JPEG and HDR drop it).
+bool keeps_preset_metadata(const std::filesystem::path& path);
+
+// The bytes of the file write_image would write for a file named `name`
+// (only its extension matters), for writing an image to standard output.
+std::vector<char> encode_image(const std::filesystem::path& name, const Image& image,
+                               const ImageWriteOptions& options = {});
+
+// Text drawn into our images with OpenImageIO's text rendering and a Debian
+// font (fonts-dejavu-core). Throws ImageIoError when the font cannot be used.
+struct TextStyle {
+    int size = 14;                          // nominal height in pixels
+    glm::vec3 color{1.0f, 1.0f, 1.0f};
+    std::filesystem::path font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+};
+// The width in pixels `text` takes.
+int text_width(std::string_view text, const TextStyle& style);
+// Draws `text` centred on (x, y), clipped to the image.
+void draw_text(Image& image, int x, int y, std::string_view text, const TextStyle& style);
 
 // The preset JSON stored by write_image, if the file carries one.
 std::optional<std::string> read_preset_metadata(const std::filesystem::path& path);

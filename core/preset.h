@@ -43,6 +43,9 @@ private:
 Preset parse_preset(std::string_view text, const std::string& source,
                     std::vector<std::string>* warnings = nullptr);
 
+// The text of a preset file; a missing or unreadable file is a PresetError.
+std::string read_preset_text(const std::filesystem::path& path);
+
 // Reads and parses a file; a missing or unreadable file is a PresetError too.
 Preset load_preset(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
 

@@ -10,7 +10,8 @@ gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 file(GLOB SHADELAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(cli_tests ${SHADELAB_CLI_TESTS})
 target_include_directories(cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cli_tests PRIVATE shadelab_core GTest::gtest GTest::gtest_main)
+# nlohmann_json parses the --json output independently of the code that writes it.
+target_link_libraries(cli_tests PRIVATE shadelab_core nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 # Node runs the independent schema validator (Ajv, tests/schema); make test installs both.
 find_program(SHADELAB_NODE_EXECUTABLE node)
 if(NOT SHADELAB_NODE_EXECUTABLE)

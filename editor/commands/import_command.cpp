@@ -22,6 +22,8 @@ struct Importer {
 // One row per format (see importers.h).
 constexpr Importer kImporters[] = {
     {".mtl", "Wavefront MTL: one material preset per newmtl", import_mtl},
+    {".png", "an image from shadelab render: the preset it was rendered from", import_image},
+    {".exr", "an image from shadelab render: the preset it was rendered from", import_image},
 };
 
 std::string lower_extension(const std::string& path) {
@@ -52,7 +54,9 @@ void add_import_command(CLI::App& app, int& exit_code) {
     import->footer(formats +
                    "\nExamples:\n"
                    "  shadelab import materials.mtl              # into the user library\n"
-                   "  shadelab import materials.mtl -o presets/  # into a folder\n");
+                   "  shadelab import materials.mtl -o presets/  # into a folder\n"
+                   "  shadelab import thumbs/gold.png -o gold.json  # the preset an image was rendered from\n"
+                   "  shadelab import render.exr                 # ... printed on standard output\n");
     import->add_option("file", request->input, "The file to import")->required()->check(CLI::ExistingFile);
     import->add_option("-o,--output", request->output_dir,
                        "The folder to write presets into (default: the user library, $XDG_DATA_HOME/shadelab/presets)");

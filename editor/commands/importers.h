@@ -19,4 +19,9 @@ struct ImportRequest {
 // Wavefront .mtl: one material preset per newmtl (editor/commands/import_mtl.cpp).
 int import_mtl(const ImportRequest& request);
 
+// IMAGE.png | IMAGE.exr written by shadelab render: the preset in its metadata
+// (editor/commands/import_image.cpp). -o names a .json file or a folder
+// (<stem>.json inside it); without -o the preset goes to standard output.
+int import_image(const ImportRequest& request);
+
 }  // namespace shadelab::cli

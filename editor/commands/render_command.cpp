@@ -1,122 +1,122 @@
-// shadelab render PRESET.json -o OUT.png: the preset's scene, rendered headless.
+// shadelab render: presets to images, headless, one or thousands at a time.
+// The pieces: render_options (the command line), render_plan (inputs,
+// overrides, output names), render_batch (rendering and writing in parallel),
+// render_progress (what the user sees), core/contact_sheet (the grids).
 #include "editor/commands/commands.h"
 
-#include "core/enum_names.h"
+#include "core/contact_sheet.h"
 #include "core/image_io.h"
-#include "core/mesh.h"
-#include "core/preset.h"
-#include "core/renderer.h"
-#include "core/thread_pool.h"
+#include "editor/commands/render_batch.h"
+#include "editor/commands/render_options.h"
+#include "editor/commands/render_plan.h"
+#include "editor/commands/render_progress.h"
+
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <map>
+#include <iterator>
 #include <memory>
 
 namespace shadelab::cli {
 
 namespace {
 
-struct RenderOptions {
-    std::string preset;
-    std::string output;
-    std::optional<int> width, height;
-    std::optional<Shading> shading;
-    std::optional<SpecularModel> specular_model;
-    std::optional<Viewer> viewer;
-    std::optional<Overflow> overflow;
-    int repeat = 1;
-    bool stats = false;
-};
-
-// The CLI11 transform that maps an enumeration's names to values.
-template <class E>
-CLI::Transformer enum_choices() {
-    std::map<std::string, E> names;
-    for (const auto& [value, name] : EnumNames<E>::table) names.emplace(std::string(name), value);
-    return CLI::Transformer(names, CLI::ignore_case);
+bool write_stdout(const std::vector<char>& bytes) {
+    return std::fwrite(bytes.data(), 1, bytes.size(), stdout) == bytes.size() && std::fflush(stdout) == 0;
 }
 
-template <class E>
-std::string enum_list() {
-    std::string list;
-    for (const auto& [value, name] : EnumNames<E>::table) list += (list.empty() ? "" : "|") + std::string(name);
-    return list;
-}
-
-int run_render(const RenderOptions& options) {
-    Preset preset;
-    std::vector<std::string> warnings;
+// Lays the batch's outputs out in one labelled grid and writes it.
+JobResult write_contact_sheet(const RenderPlan& plan, const std::vector<JobResult>& results, const RenderRequest& r) {
+    const auto start = std::chrono::steady_clock::now();
+    JobResult sheet;
+    std::vector<LabelledImage> cells;
+    for (std::size_t i = 0; i < results.size(); ++i)
+        if (results[i].ok) cells.push_back({&results[i].sheet_cell, plan.jobs[i].label, ""});
+    const std::string name = plan.contact_sheet.string();
+    if (cells.empty()) {
+        sheet.error = name + ": no image to put on the contact sheet";
+        return sheet;
+    }
     try {
-        preset = load_preset(options.preset, &warnings);
-    } catch (const PresetError& e) {
+        GridStyle style;
+        style.columns = r.columns;
+        const Image image = compose_grid(cells, style);
+        sheet.width = image.width;
+        sheet.height = image.height;
+        if (name == "-") {
+            if (!write_stdout(encode_image("sheet." + r.format, image))) throw ImageIoError("standard output: write failed");
+        } else {
+            write_image(plan.contact_sheet, image);
+        }
+        sheet.ok = true;
+    } catch (const std::filesystem::filesystem_error& e) {
+        sheet.error = name + ": cannot create the folder: " + e.code().message();
+    } catch (const std::exception& e) {
+        sheet.error = name + ": " + e.what();
+    }
+    sheet.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return sheet;
+}
+
+int run_render(const RenderRequest& r) {
+    std::string stdin_text;
+    if (std::find(r.inputs.begin(), r.inputs.end(), "-") != r.inputs.end())
+        stdin_text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+    RenderPlan plan;
+    try {
+        plan = plan_render(r, stdin_text);
+    } catch (const UsageError& e) {
         std::cerr << "shadelab render: " << e.what() << "\n";
         return kExitBadInput;
     }
-    for (const std::string& w : warnings) std::cerr << "shadelab render: warning: " << w << "\n";
 
-    const Material material = preset.material.value_or(Material{});
-    Scene scene = preset.scene.value_or(Scene{});
-    RenderSettings& settings = scene.render;
-    if (options.width) settings.width = *options.width;
-    if (options.height) settings.height = *options.height;
-    if (options.shading) settings.shading = *options.shading;
-    if (options.specular_model) settings.specular_model = *options.specular_model;
-    if (options.viewer) settings.viewer = *options.viewer;
-    if (options.overflow) settings.overflow = *options.overflow;
+    ReportOptions report_options;
+    report_options.json = r.json;
+    report_options.stats = r.stats;
+    report_options.quiet = r.quiet;
+    report_options.bar = isatty(STDERR_FILENO) != 0;
+    RenderReport report(plan.jobs.size(), report_options);
+    for (const BadInput& bad : plan.bad_inputs) report.bad_input(bad);
 
-    const Mesh mesh = build_mesh(scene.mesh);
-    ThreadPool pool;
-    Renderer renderer(&pool);
-    std::vector<double> milliseconds;
-    for (int i = 0; i < options.repeat; ++i) {
-        const auto start = std::chrono::steady_clock::now();
-        renderer.render(material, scene, mesh);
-        milliseconds.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    BatchSettings settings;
+    settings.threads = r.jobs;
+    settings.repeat = r.repeat;
+    settings.turntable_frames = r.turntable;
+    settings.bits = r.bits;
+    settings.stdout_format = r.format;
+    settings.keep_for_sheet = !plan.contact_sheet.empty();
+    settings.sheet_is_float = is_float_format(r.contact_sheet == "-" ? "sheet." + r.format : r.contact_sheet);
+    std::vector<JobResult> results =
+        run_batch(plan, settings, [&](std::size_t job, const JobResult& result) { report.job_done(plan, job, result); });
+
+    std::size_t written = 0, failed = 0;
+    for (JobResult& result : results) {
+        if (result.ok && !result.stdout_bytes.empty() && !write_stdout(result.stdout_bytes)) {
+            result.ok = false;
+            std::cerr << "shadelab render: standard output: write failed\n";
+        }
+        (result.ok ? written : failed)++;
     }
-    const Image& radiance = renderer.render(material, scene, mesh);
-
-    try {
-        ImageWriteOptions write;
-        write.preset_json = format_preset(preset);
-        write_image(options.output, is_float_format(options.output) ? radiance : apply_overflow(radiance, settings.overflow), write);
-    } catch (const ImageIoError& e) {
-        std::cerr << "shadelab render: " << e.what() << "\n";
-        return kExitFailure;
+    if (!plan.contact_sheet.empty() && !plan.jobs.empty()) {
+        const JobResult sheet = write_contact_sheet(plan, results, r);
+        report.sheet_done(plan.contact_sheet.string(), sheet);
+        if (!sheet.ok) ++failed;
     }
-
-    if (options.stats) {
-        std::nth_element(milliseconds.begin(), milliseconds.begin() + milliseconds.size() / 2, milliseconds.end());
-        std::printf("{\"median_ms\": %.3f, \"triangles\": %zu, \"pixels\": %lld}\n", milliseconds[milliseconds.size() / 2],
-                    mesh.triangle_count(), static_cast<long long>(settings.width) * settings.height);
-    }
-    return kExitOk;
+    report.finish(written, plan.bad_inputs.size(), failed);
+    if (!plan.bad_inputs.empty()) return kExitBadInput;
+    return failed ? kExitFailure : kExitOk;
 }
 
 }  // namespace
 
 void add_render_command(CLI::App& app, int& exit_code) {
-    auto options = std::make_shared<RenderOptions>();
-    CLI::App* render = app.add_subcommand("render", "Render a preset to an image, headless");
-    render->footer(
-        "\nExamples:\n"
-        "  shadelab render presets/materials/gold.json -o gold.png\n"
-        "  shadelab render gold.json -o gold_gouraud.png --shading gouraud --width 256 --height 256\n"
-        "  shadelab render gold.json -o /dev/null --repeat 50 --stats\n");
-    render->add_option("preset", options->preset, "The preset file (JSON)")->required()->check(CLI::ExistingFile);
-    render->add_option("-o,--output", options->output, "The image to write; the format follows the extension")->required();
-    render->add_option("--width", options->width, "Image width in pixels")->check(CLI::Range(1, kMaxImageSide));
-    render->add_option("--height", options->height, "Image height in pixels")->check(CLI::Range(1, kMaxImageSide));
-    render->add_option("--shading", options->shading, enum_list<Shading>())->transform(enum_choices<Shading>());
-    render->add_option("--specular-model", options->specular_model, enum_list<SpecularModel>())
-        ->transform(enum_choices<SpecularModel>());
-    render->add_option("--viewer", options->viewer, enum_list<Viewer>())->transform(enum_choices<Viewer>());
-    render->add_option("--overflow", options->overflow, enum_list<Overflow>())->transform(enum_choices<Overflow>());
-    render->add_option("--repeat", options->repeat, "Render N times (for timing)")->check(CLI::Range(1, 100000));
-    render->add_flag("--stats", options->stats, "Print {\"median_ms\", \"triangles\", \"pixels\"} as one JSON line");
-    render->callback([options, &exit_code] { exit_code = run_render(*options); });
+    auto request = std::make_shared<RenderRequest>();
+    CLI::App* render = app.add_subcommand("render", "Render presets to images, headless: one, a batch, sheets, comparisons");
+    add_render_options(*render, *request);
+    render->callback([request, &exit_code] { exit_code = run_render(*request); });
 }
 
 }  // namespace shadelab::cli

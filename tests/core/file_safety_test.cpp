@@ -110,7 +110,7 @@ TEST(FileSafety, AFullDeviceGivesAClearError) {
     EXPECT_TRUE(fs::is_character_file("/dev/full"));  // the device itself is never replaced
 
     Image image(4, 4, glm::vec3(0.5f));
-    EXPECT_THROW(write_image("/dev/full", image), ImageIoError);  // no extension: no format
+    EXPECT_THROW(write_image("/dev/full", image), ImageIoError);  // written as PNG: ENOSPC is reported
     EXPECT_TRUE(fs::is_character_file("/dev/full"));
 }
 
