@@ -53,6 +53,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRE
 find_package(CLI11 CONFIG REQUIRED)
 # MTL parsing (core/mtl_io.cpp); the double build keeps colours at double precision.
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian: TinyGLTF::TinyGLTF, a shared library
 
 add_subdirectory(core)
 if(SHADELAB_FUZZ)

@@ -40,8 +40,17 @@ endef
 deps:
 	$(call apt_install,$(PACKAGES))
 
+# npm projects of the test suite, each with its lock file committed; `npm ci`
+# installs exactly the locked versions, again only when the lock file changed.
+NPM_PROJECTS := tests/gltf
+
 test-deps: deps
 	$(call apt_install,$(TEST_PACKAGES) $(NODE_PACKAGES))
+	@for d in $(NPM_PROJECTS); do \
+	  if [ ! -d "$$d/node_modules" ] || [ "$$d/package-lock.json" -nt "$$d/node_modules" ]; then \
+	    echo "npm ci in $$d"; (cd "$$d" && npm ci --no-audit --no-fund --loglevel=error) && touch "$$d/node_modules" || exit 1; \
+	  fi; \
+	done
 
 build/%/build.ninja: CMakeLists.txt CMakePresets.json
 	cmake --preset $* > /dev/null
@@ -52,6 +61,7 @@ build: deps build/release/build.ninja
 run: build
 	./build/release/editor/shadelab
 
+test: export SHADELAB_REQUIRE_NODE_TOOLS = 1
 test: test-deps
 	$(MAKE) --no-print-directory test-release
 	$(MAKE) --no-print-directory test-asan

@@ -6,7 +6,7 @@ target_compile_definitions(shadelab_core PUBLIC SHADELAB_VERSION="${PROJECT_VERS
                            SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(shadelab_core
   PUBLIC glm::glm Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader_double)
+  PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF)
 # The SoA shading kernel: `omp simd` loops (no OpenMP run time), and no errno or
 # trap semantics, so that sqrt and the selects vectorise (docs/BENCHMARKS.md).
 set_source_files_properties(illumination_batch.cpp PROPERTIES

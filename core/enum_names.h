@@ -40,10 +40,10 @@ struct EnumNames<LightType> {
 };
 template <>
 struct EnumNames<MeshShape> {
-    static constexpr std::array<std::pair<MeshShape, std::string_view>, 7> table{
+    static constexpr std::array<std::pair<MeshShape, std::string_view>, 8> table{
         {{MeshShape::sphere, "sphere"}, {MeshShape::cube, "cube"}, {MeshShape::torus, "torus"},
          {MeshShape::plane, "plane"}, {MeshShape::t_junction, "t-junction"}, {MeshShape::corrugated, "corrugated"},
-         {MeshShape::quad_pair, "quad-pair"}}};
+         {MeshShape::quad_pair, "quad-pair"}, {MeshShape::file, "file"}}};
 };
 
 template <class E>

@@ -6,6 +6,8 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 namespace shadelab {
@@ -52,7 +54,11 @@ Mesh make_corrugated(int rows, int ridges);
 // top-left corner, the right one along the other diagonal.
 Mesh make_quad_pair();
 
-// The mesh a MeshSpec names.
-Mesh build_mesh(const MeshSpec& spec);
+// The mesh a MeshSpec names. A `file` mesh (core/gltf_io.h) is looked up
+// relative to `base_dir` (the preset's folder) unless its path is absolute;
+// it throws GltfError when the file cannot be read, and appends what it
+// skipped to `warnings`.
+Mesh build_mesh(const MeshSpec& spec, const std::filesystem::path& base_dir = {},
+                std::vector<std::string>* warnings = nullptr);
 
 }  // namespace shadelab

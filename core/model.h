@@ -50,14 +50,16 @@ struct Camera {
     double fov_y = 35.0;  // vertical field of view, degrees, in (0, 180)
 };
 
-// t_junction, corrugated and quad_pair are the artifact meshes of docs/presets.md.
-enum class MeshShape { sphere, cube, torus, plane, t_junction, corrugated, quad_pair };
+// t_junction, corrugated and quad_pair are the artifact meshes of docs/presets.md;
+// file is a glTF mesh (docs/gltf.md).
+enum class MeshShape { sphere, cube, torus, plane, t_junction, corrugated, quad_pair, file };
 
 // Which mesh the preview draws. Shapes are built by build_mesh() (core/shapes.h).
 struct MeshSpec {
     MeshShape shape = MeshShape::sphere;
     int stacks = 48;  // sphere: subdivisions of theta; torus: of the tube; plane, corrugated: rows
     int slices = 96;  // sphere: subdivisions of phi; torus: around the ring; plane: columns; corrugated: ridges
+    std::string path;  // file: a .gltf or .glb, relative to the preset's folder (docs/gltf.md)
 };
 
 enum class Shading { flat, gouraud, phong };

@@ -196,7 +196,7 @@ Scene read_scene(Reader& r, const Json& j) {
         if (cam.eye == cam.target) r.fail("scene.camera.target", "must differ from scene.camera.eye");
     });
     optional_field(j, "mesh", [&](const Json& m) {
-        r.expect_object(m, "scene.mesh", "/scene/mesh", {"shape", "stacks", "slices"});
+        r.expect_object(m, "scene.mesh", "/scene/mesh", {"shape", "path", "stacks", "slices"});
         MeshSpec& mesh = scene.mesh;
         optional_field(m, "shape", [&](const Json& v) { mesh.shape = r.enumeration<MeshShape>(v, "scene.mesh.shape"); });
         // The fewest subdivisions that still make the shape (docs/preset.schema.json says the same);
@@ -205,6 +205,9 @@ Scene read_scene(Reader& r, const Json& j) {
         const int min_slices = mesh.shape == MeshShape::sphere || mesh.shape == MeshShape::torus ? 3 : 1;
         optional_field(m, "stacks", [&](const Json& v) { mesh.stacks = r.integer(v, "scene.mesh.stacks", min_stacks, kMaxTessellation); });
         optional_field(m, "slices", [&](const Json& v) { mesh.slices = r.integer(v, "scene.mesh.slices", min_slices, kMaxTessellation); });
+        optional_field(m, "path", [&](const Json& v) { mesh.path = r.string(v, "scene.mesh.path"); });
+        if (mesh.shape == MeshShape::file && mesh.path.empty())
+            r.fail("scene.mesh.path", "required when the shape is \"file\" (a .gltf or .glb file)");
     });
     optional_field(j, "render", [&](const Json& s) {
         r.expect_object(s, "scene.render", "/scene/render",
@@ -291,6 +294,14 @@ void write_canonical(const Json& value, int indent, std::string& out) {
     } else {
         out += scalar_text(value);
     }
+}
+
+Json write_mesh(const MeshSpec& mesh) {
+    Json j = {{"shape", std::string(enum_name(mesh.shape))}};
+    if (!mesh.path.empty()) j["path"] = mesh.path;
+    j["stacks"] = mesh.stacks;
+    j["slices"] = mesh.slices;
+    return j;
 }
 
 }  // namespace
@@ -537,7 +548,7 @@ std::string format_preset(const Preset& preset) {
             {"ambient", write_vec3(s.ambient)},
             {"lights", lights},
             {"camera", {{"eye", write_vec3(c.eye)}, {"target", write_vec3(c.target)}, {"up", write_vec3(c.up)}, {"fov_y", c.fov_y}}},
-            {"mesh", {{"shape", std::string(enum_name(s.mesh.shape))}, {"stacks", s.mesh.stacks}, {"slices", s.mesh.slices}}},
+            {"mesh", write_mesh(s.mesh)},
             {"render",
              {{"width", r.width}, {"height", r.height}, {"background", write_vec3(r.background)},
               {"shading", std::string(enum_name(r.shading))}, {"specular_model", std::string(enum_name(r.specular_model))},

@@ -1,5 +1,7 @@
 #include "core/mesh.h"
 
+#include "core/gltf_io.h"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 
@@ -164,8 +166,12 @@ Mesh make_quad_pair() {
     return mesh;
 }
 
-Mesh build_mesh(const MeshSpec& spec) {
+Mesh build_mesh(const MeshSpec& spec, const std::filesystem::path& base_dir, std::vector<std::string>* warnings) {
     switch (spec.shape) {
+        case MeshShape::file: {
+            const std::filesystem::path path(spec.path);
+            return load_gltf_mesh(path.is_absolute() || base_dir.empty() ? path : base_dir / path, warnings);
+        }
         case MeshShape::sphere: return make_uv_sphere(spec.stacks, spec.slices);
         case MeshShape::cube: return make_cube();
         case MeshShape::torus: return make_torus(spec.stacks, spec.slices);

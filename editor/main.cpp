@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     add_render_command(app, exit_code);
     add_preset_command(app, exit_code);
     add_import_command(app, exit_code);
+    add_export_command(app, exit_code);
     add_export_mtl_command(app, exit_code);
     try {
         app.parse(argc, argv);

@@ -3,7 +3,7 @@ include(GoogleTest)
 # Unit tests of core/: no window, no GL, no ImGui.
 file(GLOB SHADELAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(core_tests ${SHADELAB_CORE_TESTS})
-target_link_libraries(core_tests PRIVATE shadelab_core GTest::gtest GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE shadelab_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 # Tests of the shadelab executable, run as a user runs it.

@@ -15,6 +15,7 @@ inline constexpr int kExitBadInput = 2;  // bad usage or bad input
 void add_render_command(CLI::App& app, int& exit_code);
 void add_preset_command(CLI::App& app, int& exit_code);
 void add_import_command(CLI::App& app, int& exit_code);
+void add_export_command(CLI::App& app, int& exit_code);
 void add_export_mtl_command(CLI::App& app, int& exit_code);
 
 }  // namespace shadelab::cli

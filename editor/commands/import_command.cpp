@@ -24,6 +24,8 @@ constexpr Importer kImporters[] = {
     {".mtl", "Wavefront MTL: one material preset per newmtl", import_mtl},
     {".png", "an image from shadelab render: the preset it was rendered from", import_image},
     {".exr", "an image from shadelab render: the preset it was rendered from", import_image},
+    {".gltf", "glTF 2.0: one material (--material) as the preset file -o PRESET.json", import_gltf},
+    {".glb", "binary glTF 2.0: as .gltf", import_gltf},
 };
 
 std::string lower_extension(const std::string& path) {
@@ -56,10 +58,14 @@ void add_import_command(CLI::App& app, int& exit_code) {
                    "  shadelab import materials.mtl              # into the user library\n"
                    "  shadelab import materials.mtl -o presets/  # into a folder\n"
                    "  shadelab import thumbs/gold.png -o gold.json  # the preset an image was rendered from\n"
-                   "  shadelab import render.exr                 # ... printed on standard output\n");
+                   "  shadelab import render.exr                 # ... printed on standard output\n"
+                   "  shadelab import gold.glb -o gold.json       # a glTF material as a preset file\n"
+                   "  shadelab import scene.gltf --material 2 -o chair.json\n");
     import->add_option("file", request->input, "The file to import")->required()->check(CLI::ExistingFile);
     import->add_option("-o,--output", request->output_dir,
                        "The folder to write presets into (default: the user library, $XDG_DATA_HOME/shadelab/presets)");
+    import->add_option("--material", request->material,
+                       "glTF: which material, by name or index (listed when the file has several)");
     import->add_flag("-f,--force", request->force, "Replace presets that exist (the old ones are kept as .bak)");
     import->callback([request, &exit_code] { exit_code = run_import(*request); });
 }

@@ -14,10 +14,13 @@ struct ImportRequest {
     std::string input;       // the file to import
     std::string output_dir;  // where the presets go; empty: the user library
     bool force = false;      // replace presets that already exist (keeping a .bak)
+    std::string material;    // glTF: which material, by name or index
 };
 
 // Wavefront .mtl: one material preset per newmtl (editor/commands/import_mtl.cpp).
 int import_mtl(const ImportRequest& request);
+// glTF 2.0 .gltf/.glb: one material as one preset file, -o PRESET.json (editor/commands/import_gltf.cpp).
+int import_gltf(const ImportRequest& request);
 
 // IMAGE.png | IMAGE.exr written by shadelab render: the preset in its metadata
 // (editor/commands/import_image.cpp). -o names a .json file or a folder

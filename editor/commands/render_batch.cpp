@@ -65,7 +65,8 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
             Scene& scene = v.preset.scene ? *v.preset.scene : v.preset.scene.emplace();
             if (job.frame) scene.camera = turntable_camera(scene.camera, *job.frame, settings.turntable_frames);
             const Material material = v.preset.material.value_or(Material{});
-            const Mesh mesh = build_mesh(scene.mesh);
+            // A glTF mesh ("shape": "file") is relative to the preset's folder (docs/gltf.md).
+            const Mesh mesh = build_mesh(scene.mesh, std::filesystem::path(planned.source).parent_path(), &result.warnings);
             for (double& ms : repeat_ms) {
                 const auto render_start = std::chrono::steady_clock::now();
                 renderer.render(material, scene, mesh);
