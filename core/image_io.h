@@ -24,6 +24,9 @@ bool is_float_format(const std::filesystem::path& path);
 struct ImageWriteOptions {
     int bits = 8;                // 8 or 16 for integer formats that support both (PNG, TIFF)
     std::string preset_json;     // stored in the file's metadata when not empty
+    // Integer formats: how the values are tagged. "Linear": display values without
+    // gamma (renders); "sRGB": a capture of the screen (the editor's --screenshot).
+    std::string color_space = "Linear";
 };
 
 // Writes atomically: a temporary file beside `path`, then a rename, so an

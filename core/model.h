@@ -21,6 +21,8 @@ struct Material {
     Color kd{0.75164, 0.60648, 0.22648};     // diffuse reflection, each channel in [0,1]
     Color ks{0.628281, 0.555802, 0.366065};  // specular reflection, each channel in [0,1]
     double shininess = 51.2;                 // the specular exponent n, > 0
+
+    bool operator==(const Material&) const = default;
 };
 
 // f_att = min(1 / (c1 + c2 d + c3 d^2), 1) for a point light at distance d.
@@ -28,6 +30,8 @@ struct Attenuation {
     double c1 = 1.0;  // constant term, >= 0
     double c2 = 0.0;  // linear term, >= 0
     double c3 = 0.0;  // quadratic term, >= 0
+
+    bool operator==(const Attenuation&) const = default;
 };
 
 enum class LightType { point, directional };
@@ -41,6 +45,8 @@ struct Light {
     Attenuation attenuation{};   // point lights only; directional lights have f_att = 1
     double intensity = 1.0;      // multiplies L_d and L_s, >= 0
     bool enabled = true;         // a disabled light contributes nothing
+
+    bool operator==(const Light&) const = default;
 };
 
 struct Camera {
@@ -48,6 +54,8 @@ struct Camera {
     Vec3 target{0, 0, 0};
     Vec3 up{0, 1, 0};
     double fov_y = 35.0;  // vertical field of view, degrees, in (0, 180)
+
+    bool operator==(const Camera&) const = default;
 };
 
 // t_junction, corrugated and quad_pair are the artifact meshes of docs/presets.md;
@@ -60,6 +68,8 @@ struct MeshSpec {
     int stacks = 48;  // sphere: subdivisions of theta; torus: of the tube; plane, corrugated: rows
     int slices = 96;  // sphere: subdivisions of phi; torus: around the ring; plane: columns; corrugated: ridges
     std::string path;  // file: a .gltf or .glb, relative to the preset's folder (docs/gltf.md)
+
+    bool operator==(const MeshSpec&) const = default;
 };
 
 enum class Shading { flat, gouraud, phong };
@@ -76,6 +86,8 @@ struct RenderSettings {
     Viewer viewer = Viewer::local;
     Overflow overflow = Overflow::clamp;
     bool perspective_correct = true;
+
+    bool operator==(const RenderSettings&) const = default;
 };
 
 // Everything but the material: the light rig, camera, mesh and render settings.
@@ -85,6 +97,8 @@ struct Scene {
     Camera camera{};
     MeshSpec mesh{};
     RenderSettings render{};
+
+    bool operator==(const Scene&) const = default;
 
     static std::vector<Light> default_lights() {
         Light key;  // a white point light up and to the right of the eye

@@ -21,3 +21,28 @@ target_compile_definitions(cli_tests PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadela
                            SHADELAB_NODE="${SHADELAB_NODE_EXECUTABLE}")
 add_dependencies(cli_tests shadelab)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+if(SHADELAB_GUI)
+  # The editor's state, worker, settings and autosave: no window, no GL.
+  file(GLOB SHADELAB_EDITOR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
+  add_executable(editor_tests ${SHADELAB_EDITOR_TESTS})
+  target_link_libraries(editor_tests PRIVATE shadelab_editor GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(editor_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+  # The panels, driven headlessly on a bare ImGui context (no window).
+  file(GLOB SHADELAB_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+  add_executable(ui_tests ${SHADELAB_UI_TESTS})
+  target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(ui_tests PRIVATE shadelab_editor GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+  # The real executable under Xvfb (xvfb-run, xdotool, ImageMagick's import).
+  file(GLOB SHADELAB_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/*.cpp)
+  add_executable(e2e_tests ${SHADELAB_E2E_TESTS})
+  target_include_directories(e2e_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(e2e_tests PRIVATE shadelab_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(e2e_tests PRIVATE SHADELAB_EXE="$<TARGET_FILE:shadelab>")
+  add_dependencies(e2e_tests shadelab)
+  # One X server at a time keeps them quick and steady on 2 cores.
+  gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+endif()

@@ -42,10 +42,19 @@ TEST(RenderCommand, OverridesAndStats) {
     EXPECT_EQ(read_image(dir.path("p.png")).width, 64);
 }
 
-TEST(RenderCommand, NoArgumentsPrintsUsage) {
-    const CommandResult r = run_shadelab({});
+TEST(RenderCommand, HelpPrintsUsage) {
+    const CommandResult r = run_shadelab({"--help"});
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_NE(r.out.find("render"), std::string::npos);
+}
+
+// With no subcommand shadelab opens the editor; with no display it says so.
+TEST(RenderCommand, NoArgumentsWithoutADisplayExplains) {
+    unsetenv("DISPLAY");
+    unsetenv("WAYLAND_DISPLAY");
+    const CommandResult r = run_shadelab({});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("shadelab --help"), std::string::npos) << r.err;
 }
 
 struct BadInput {

@@ -1,0 +1,688 @@
+#include "editor/editor.h"
+
+#include "core/image_io.h"
+#include "core/preset.h"
+#include "ui/theme.h"
+
+#include "core/renderer.h"
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_internal.h>  // FindWindowByName: the side windows' sizes lay out the preview
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace shadelab::editor {
+
+namespace {
+
+constexpr const char* kControlsWindow = "Controls";
+constexpr const char* kInspectorWindow = "Inspector";
+
+Image image_from_bytes(const std::vector<std::uint8_t>& rgb, int width, int height) {
+    Image image(width, height);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        image.pixels[i] = glm::vec3(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]) / 255.0f;
+    return image;
+}
+
+}  // namespace
+
+Editor::Editor(const AppOptions& options)
+    : options_(options), config_dir_(config_directory()), autosave_(config_dir_) {
+    std::vector<std::string> problems;
+    settings_ = load_settings(config_dir_ / "settings.ini", &problems);
+    for (const std::string& p : problems) log_.error(p);
+    // A test or documentation run must not offer a restore dialog or open the last preset.
+    const bool scripted = !options_.screenshot.empty();
+    if (!scripted) {
+        crashed_work_ = autosave_.crashed_work();
+        try {
+            autosave_.begin_session();
+            autosaving_ = true;
+        } catch (const std::exception& e) {
+            log_.error(std::string("autosave disabled: ") + e.what());
+        }
+    }
+    preview_state_.wireframe = settings_.wireframe;
+    if (!options_.preset.empty()) {
+        open_preset(options_.preset);
+    } else if (!scripted && !settings_.last_preset.empty() && std::filesystem::exists(settings_.last_preset)) {
+        open_preset(settings_.last_preset);
+    }
+    autosaved_ = document_.model();
+    if (crashed_work_) dialog_ = Dialog::restore;
+    browser_.directory = settings_.browse_directory.empty() ? std::filesystem::current_path()
+                                                            : std::filesystem::path(settings_.browse_directory);
+    export_.browser.directory = browser_.directory;
+    export_.browser.file_name = document_.name() + ".png";
+}
+
+Editor::~Editor() = default;
+
+void Editor::init_imgui(float content_scale) {
+    ImGuiIO& io = ImGui::GetIO();
+    ini_path_ = (config_dir_ / "imgui.ini").string();
+    // A scripted run (--screenshot) shows the default layout and leaves the user's alone.
+    io.IniFilename = options_.screenshot.empty() ? ini_path_.c_str() : nullptr;
+    io.ConfigWindowsResizeFromEdges = true;
+    const float scale = content_scale > 0.5f ? content_scale : 1.0f;
+    if (!ui::load_fonts(scale).dejavu) log_.error(std::string(ui::kFontPath) + ": missing; using ImGui's own font (install fonts-dejavu-core)");
+    ui::apply_theme(scale);
+}
+
+void Editor::attach(GLFWwindow* window) {
+    window_ = window;
+    texture_ = std::make_unique<PreviewTexture>();
+    // The worker wakes the loop (glfwWaitEvents) when an image is ready.
+    worker_ = std::make_unique<RenderWorker>([] { glfwPostEmptyEvent(); });
+    glfwSetWindowUserPointer(window, this);
+    glfwSetWindowCloseCallback(window, [](GLFWwindow* w) {
+        static_cast<Editor*>(glfwGetWindowUserPointer(w))->request_close();
+    });
+}
+
+void Editor::request_close() {
+    if (document_.dirty() && options_.screenshot.empty()) {
+        glfwSetWindowShouldClose(window_, GLFW_FALSE);
+        dialog_ = Dialog::unsaved_on_quit;
+        dialog_opened_ = false;
+        return;
+    }
+    exit_ = true;
+}
+
+void Editor::wait_for_events() {
+    if (!options_.screenshot.empty() || frames_owed_ > 0) {
+        glfwPollEvents();
+    } else if (ImGui::GetIO().WantTextInput) {
+        glfwWaitEventsTimeout(0.5);  // the text cursor blinks
+    } else if (autosave_due_) {
+        const double seconds = std::chrono::duration<double>(*autosave_due_ - std::chrono::steady_clock::now()).count();
+        glfwWaitEventsTimeout(std::max(0.0, seconds));
+    } else {
+        glfwWaitEvents();
+    }
+    // Whatever woke us, ImGui needs a couple of frames to settle hover and layout.
+    frames_owed_ = frames_owed_ > 0 ? frames_owed_ - 1 : 2;
+    const auto now = std::chrono::steady_clock::now();
+    frame_ms_ = std::chrono::duration<double, std::milli>(now - last_frame_).count();
+    last_frame_ = now;
+}
+
+// ---------------------------------------------------------------------------
+// The frame
+
+void Editor::draw() {
+    layout_.clear();
+    panel_.layout = options_.dump_layout.empty() ? nullptr : &layout_;
+    run_command(shortcut_command());
+
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    draw_menu_bar();
+    const float status_height = ImGui::GetFrameHeight() + ImGui::GetStyle().WindowPadding.y;
+    const float top = viewport->WorkPos.y, bottom = viewport->WorkPos.y + viewport->WorkSize.y - status_height;
+    draw_controls(top, bottom);
+    float left = viewport->WorkPos.x, right = viewport->WorkPos.x + viewport->WorkSize.x;
+    if (ImGuiWindow* controls = ImGui::FindWindowByName(kControlsWindow)) left = controls->Pos.x + controls->Size.x;
+    draw_side(top, bottom);
+    if (ImGuiWindow* side = ImGui::FindWindowByName(kInspectorWindow)) right = side->Pos.x;
+    draw_preview(left, top, right, bottom);
+    draw_status_bar(status_height);
+    draw_dialogs();
+
+    // A finished edit (no widget is held any more) is one undo step, named
+    // after the last widget that changed during it.
+    if (!ImGui::IsAnyItemActive() && document_.commit(panel_.edit_label)) {
+        panel_.edit_label.clear();
+        schedule_autosave();
+    }
+    submit_render();
+    receive_render();
+    autosave_if_due();
+
+    std::string title = "Shadelab — " + document_.name() + (document_.dirty() ? " *" : "");
+    glfwSetWindowTitle(window_, title.c_str());
+    ++frames_drawn_;
+}
+
+void Editor::draw_menu_bar() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Open preset…", "Ctrl+O")) run_command(Command::open);
+        if (ImGui::MenuItem("Save", "Ctrl+S")) run_command(Command::save);
+        if (ImGui::MenuItem("Save as…", "Ctrl+Shift+S")) run_command(Command::save_as);
+        if (ImGui::MenuItem("Export…", "Ctrl+E")) run_command(Command::export_);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit")) request_close();
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, document_.can_undo() || document_.pending())) run_command(Command::undo);
+        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, document_.can_redo())) run_command(Command::redo);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Wireframe overlay", nullptr, &preview_state_.wireframe);
+        ImGui::MenuItem("Log", nullptr, &show_log_);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        if (ImGui::MenuItem("Shortcuts and equations", "F1")) show_help_ = true;
+        ImGui::EndMenu();
+    }
+    ImGui::EndMainMenuBar();
+}
+
+void Editor::draw_controls(float top, float bottom) {
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    const float height = bottom - top;
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x, top), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 27.0f, height), ImGuiCond_FirstUseEver);
+    // The user resizes the width from the right edge; imgui.ini keeps it.
+    ImGui::SetNextWindowSizeConstraints(ImVec2(ImGui::GetFontSize() * 18.0f, height),
+                                        ImVec2(std::max(ImGui::GetFontSize() * 18.0f, viewport->WorkSize.x * 0.45f), height));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    if (ImGui::Begin(kControlsWindow, nullptr, flags) && ImGui::BeginTabBar("panels")) {
+        const auto tab = [this](const char* name, int index) {
+            ImGuiTabItemFlags f = 0;
+            if (select_tab_ == index) f |= ImGuiTabItemFlags_SetSelected;
+            return ImGui::BeginTabItem(name, nullptr, f);
+        };
+        Model& model = document_.model();
+        if (tab("Material", 0)) {
+            ui::material_panel(panel_, model.material, model.scene.render.specular_model);
+            ImGui::EndTabItem();
+        }
+        if (tab("Lights", 1)) {
+            ui::lights_panel(panel_, model.scene, lights_state_);
+            ImGui::EndTabItem();
+        }
+        if (tab("Render", 2)) {
+            ui::render_panel(panel_, model.scene);
+            ImGui::EndTabItem();
+        }
+        if (tab("Compare", 3)) {
+            ui::compare_panel(compare_, {});
+            ImGui::EndTabItem();
+        }
+        if (tab("Export", 4)) {
+            draw_export_panel();
+            ImGui::EndTabItem();
+        }
+        select_tab_ = -1;
+        ImGui::EndTabBar();
+    }
+    ImGui::End();
+}
+
+void Editor::draw_preview(float left, float top, float right, float bottom) {
+    ImGui::SetNextWindowPos(ImVec2(left, top), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(std::max(1.0f, right - left), std::max(1.0f, bottom - top)), ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(6, 6));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoScrollWithMouse |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings;
+    if (ImGui::Begin("Preview", nullptr, flags)) {
+        ImGui::Checkbox("wireframe", &preview_state_.wireframe);
+        ui::tooltip("Overlay the mesh's front-facing polygons, to see Gouraud's artifacts against the mesh.");
+        ImGui::SameLine();
+        ImGui::TextDisabled("left-drag: orbit   wheel: zoom   right-drag: move light %d", lights_state_.selected + 1);
+        ui::PreviewImage image;
+        if (texture_ && texture_->id()) {
+            image.texture = (ImTextureID)(intptr_t)texture_->id();
+            image.texture_width = texture_->texture_width();
+            image.texture_height = texture_->texture_height();
+            image.image_width = texture_->image_width();
+            image.image_height = texture_->image_height();
+        }
+        if (shown_ && shown_->request.compare) image.split = shown_->request.split;
+        Model& model = document_.model();
+        ui::preview_panel(panel_, model.scene, image, preview_state_, lights_state_.selected,
+                          preview_state_.wireframe ? &mesh_for(model.scene.mesh) : nullptr);
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+    update_probe();
+}
+
+void Editor::draw_side(float top, float bottom) {
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    const float height = bottom - top;
+    float width = ImGui::GetFontSize() * 22.0f;
+    if (ImGuiWindow* side = ImGui::FindWindowByName(kInspectorWindow)) width = side->Size.x;
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x + viewport->WorkSize.x - width, top), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSizeConstraints(ImVec2(ImGui::GetFontSize() * 15.0f, height),
+                                        ImVec2(std::max(ImGui::GetFontSize() * 15.0f, viewport->WorkSize.x * 0.4f), height));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    if (ImGui::Begin(kInspectorWindow, nullptr, flags)) {
+        const float history_height = std::max(ImGui::GetFontSize() * 6.0f, height * 0.3f);
+        ui::section("Pixel inspector");
+        if (ImGui::BeginChild("inspector", ImVec2(0, -history_height), false)) {
+            const Model& probed = probed_model_ ? *probed_model_ : document_.model();
+            ui::inspector_panel(probe_, probed.scene, shown_ ? shown_->display_scale[probe_side_] : 1.0f);
+        }
+        ImGui::EndChild();
+        ui::section("History");
+        if (ImGui::BeginChild("history", ImVec2(0, 0), true)) {
+            std::vector<std::string> labels;
+            for (const Document::Step& step : document_.history()) labels.push_back(step.label);
+            if (auto step = ui::history_panel(labels, document_.current_step())) {
+                document_.jump_to(*step);
+                schedule_autosave();
+            }
+        }
+        ImGui::EndChild();
+    }
+    ImGui::End();
+}
+
+void Editor::draw_status_bar(float height) {
+    const ImGuiViewport* viewport = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(viewport->WorkPos.x, viewport->WorkPos.y + viewport->WorkSize.y - height), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(viewport->WorkSize.x, height), ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 3));
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                   ImGuiWindowFlags_NoBringToFrontOnFocus;
+    if (ImGui::Begin("Status", nullptr, flags)) {
+        if (shown_) {
+            ImGui::Text("%s  ·  %.1f ms  ·  %d × %d  ·  %zu triangles  ·  %s", worker_ && worker_->busy() ? "rendering…" : "ready",
+                        shown_->milliseconds, shown_->width, shown_->height, shown_->triangles,
+                        shown_->coarse ? "coarse (1/4)" : "full resolution");
+        } else {
+            ImGui::TextUnformatted("rendering…");
+        }
+        ImGui::SameLine();
+        ImGui::TextDisabled("  ·  %s%s", document_.name().c_str(), document_.dirty() ? " * (unsaved changes)" : "");
+        if (const Log::Entry* entry = log_.recent(10.0)) {
+            ImGui::SameLine();
+            const bool error = entry->level == Log::Level::error;
+            ImGui::TextColored(error ? ImVec4(1.0f, 0.45f, 0.4f, 1) : ImVec4(0.55f, 0.85f, 0.55f, 1), "  ·  %s", entry->text.c_str());
+            if (ImGui::IsItemClicked()) show_log_ = true;
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+}
+
+void Editor::draw_export_panel() {
+    if (auto path = ui::export_panel(export_, {ui::ExportFormat::png})) export_to(*path);
+}
+
+void Editor::export_to(const std::filesystem::path& path) {
+    try {
+        if (export_.format == ui::ExportFormat::png) {
+            // The preview at full resolution, rendered here exactly as `shadelab render` would.
+            const Model& model = document_.model();
+            Renderer renderer;
+            const Image& radiance = renderer.render(model.material, model.scene, mesh_for(model.scene.mesh));
+            ImageWriteOptions write;
+            write.preset_json = format_preset(document_.to_preset());
+            write_image(path, apply_overflow(radiance, model.scene.render.overflow), write);
+        }
+        export_.ok = true;
+        export_.message = "Exported " + path.string();
+        log_.info(export_.message);
+    } catch (const std::exception& e) {
+        export_.ok = false;
+        export_.message = std::string("Export failed: ") + e.what();
+        log_.error(export_.message);
+    }
+}
+
+void Editor::draw_dialogs() {
+    const auto open_popup = [this](const char* name) {
+        if (!dialog_opened_) {
+            ImGui::OpenPopup(name);
+            dialog_opened_ = true;
+        }
+    };
+    const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+    const auto close = [this] {
+        dialog_ = Dialog::none;
+        dialog_opened_ = false;
+        ImGui::CloseCurrentPopup();
+    };
+    const float button = ImGui::GetFontSize() * 7.0f;
+    switch (dialog_) {
+        case Dialog::none: break;
+        case Dialog::open:
+        case Dialog::save_as: {
+            const char* name = dialog_ == Dialog::open ? "Open preset" : "Save preset as";
+            open_popup(name);
+            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+            ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36.0f, 0), ImGuiCond_Appearing);
+            if (ImGui::BeginPopupModal(name, nullptr)) {
+                browser_.extensions = {".json"};
+                browser_.must_exist = dialog_ == Dialog::open;
+                std::optional<std::filesystem::path> chosen = ui::file_browser(browser_, ImGui::GetFontSize() * 16.0f);
+                if (!browser_.error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", browser_.error.c_str());
+                if (ImGui::Button(dialog_ == Dialog::open ? "Open" : "Save", ImVec2(button, 0)) && !browser_.file_name.empty())
+                    chosen = browser_.chosen();
+                ImGui::SameLine();
+                const bool cancel = ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
+                if (chosen) {
+                    if (dialog_ == Dialog::open) {
+                        if (!std::filesystem::is_regular_file(*chosen)) {
+                            browser_.error = chosen->string() + ": no such file";
+                        } else {
+                            open_preset(*chosen);
+                            close();
+                        }
+                    } else {
+                        std::filesystem::path target = *chosen;
+                        if (target.extension() != ".json") target += ".json";
+                        save_to(target);
+                        close();
+                    }
+                } else if (cancel) {
+                    close();
+                }
+                ImGui::EndPopup();
+            }
+            break;
+        }
+        case Dialog::unsaved_on_quit: {
+            open_popup("Unsaved changes");
+            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+            if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+                ImGui::Text("%s has unsaved changes. Save them before quitting?", document_.name().c_str());
+                if (ImGui::Button("Save", ImVec2(button, 0))) {
+                    close();
+                    if (document_.path().empty()) {
+                        dialog_ = Dialog::save_as;
+                    } else {
+                        save();
+                        exit_ = !document_.dirty();
+                    }
+                }
+                ImGui::SameLine();
+                if (ImGui::Button("Discard", ImVec2(button, 0))) {
+                    close();
+                    exit_ = true;
+                }
+                ImGui::SameLine();
+                if (ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) close();
+                ImGui::EndPopup();
+            }
+            break;
+        }
+        case Dialog::restore: {
+            open_popup("Restore unsaved work?");
+            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+            if (ImGui::BeginPopupModal("Restore unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+                ImGui::TextUnformatted("Shadelab did not exit cleanly last time. Its autosaved work can be restored.");
+                ImGui::TextDisabled("%s", autosave_.file().string().c_str());
+                if (ImGui::Button("Restore", ImVec2(button, 0))) {
+                    try {
+                        Preset preset = parse_preset(*crashed_work_, autosave_.file().string());
+                        document_.restore(preset);
+                        log_.info("Restored the autosaved work of the last session");
+                    } catch (const PresetError& e) {
+                        log_.error(std::string("cannot restore: ") + e.what());
+                    }
+                    crashed_work_.reset();
+                    close();
+                }
+                ImGui::SameLine();
+                if (ImGui::Button("Discard", ImVec2(button, 0))) {
+                    crashed_work_.reset();
+                    close();
+                }
+                ImGui::EndPopup();
+            }
+            break;
+        }
+    }
+
+    if (show_help_) {
+        ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+        ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 38.0f, ImGui::GetFontSize() * 30.0f), ImGuiCond_Appearing);
+        if (ImGui::Begin("Help", &show_help_, ImGuiWindowFlags_NoCollapse)) ui::help_contents();
+        ImGui::End();
+    }
+    if (show_log_) {
+        ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 40.0f, ImGui::GetFontSize() * 16.0f), ImGuiCond_FirstUseEver);
+        if (ImGui::Begin("Log", &show_log_)) {
+            for (const Log::Entry& e : log_.entries()) {
+                if (e.level == Log::Level::error) {
+                    ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1), "error: %s", e.text.c_str());
+                } else {
+                    ImGui::TextUnformatted(e.text.c_str());
+                }
+            }
+        }
+        ImGui::End();
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Commands and files
+
+void Editor::run_command(Command command) {
+    if (command == Command::undo || command == Command::redo) panel_.edit_label.clear();
+    switch (command) {
+        case Command::none: break;
+        case Command::undo:
+            document_.undo();
+            schedule_autosave();
+            break;
+        case Command::redo:
+            document_.redo();
+            schedule_autosave();
+            break;
+        case Command::save: save(); break;
+        case Command::save_as:
+            dialog_ = Dialog::save_as;
+            dialog_opened_ = false;
+            browser_.file_name = document_.name() + ".json";
+            break;
+        case Command::open:
+            dialog_ = Dialog::open;
+            dialog_opened_ = false;
+            break;
+        case Command::export_: select_tab_ = 4; break;
+        case Command::help: show_help_ = !show_help_; break;
+    }
+}
+
+void Editor::open_preset(const std::filesystem::path& path) {
+    std::vector<std::string> warnings;
+    try {
+        Preset preset = load_preset(path, &warnings);
+        document_.open(preset, path);
+        for (const std::string& w : warnings) log_.error("warning: " + w);
+        log_.info("Opened " + path.string());
+        settings_.last_preset = std::filesystem::absolute(path).string();
+        export_.browser.file_name = document_.name() + ui::extension(export_.format);
+        autosaved_ = document_.model();
+    } catch (const PresetError& e) {
+        log_.error(e.what());
+    }
+}
+
+void Editor::save_to(const std::filesystem::path& path) {
+    try {
+        const std::string name = path.stem().string();
+        Preset preset = document_.to_preset();
+        if (document_.path().empty() || path != document_.path()) preset.name = name;
+        write_file_atomically(path, format_preset(preset));
+        document_.mark_saved(path, preset.name);
+        settings_.last_preset = std::filesystem::absolute(path).string();
+        log_.info("Saved " + path.string());
+    } catch (const std::exception& e) {
+        log_.error(std::string("save failed: ") + e.what());
+    }
+}
+
+void Editor::save() {
+    if (document_.path().empty()) {
+        run_command(Command::save_as);
+        return;
+    }
+    save_to(document_.path());
+}
+
+// ---------------------------------------------------------------------------
+// Rendering
+
+RenderRequest Editor::make_request() const {
+    RenderRequest request;
+    request.model = document_.model();
+    request.interactive = ImGui::IsAnyItemActive();
+    if (compare_.mode != ui::CompareState::Mode::off) {
+        Model right = request.model;
+        switch (compare_.mode) {
+            case ui::CompareState::Mode::off: break;
+            case ui::CompareState::Mode::shading:
+                request.model.scene.render.shading = compare_.left_shading;
+                right.scene.render.shading = compare_.right_shading;
+                break;
+            case ui::CompareState::Mode::specular_model:
+                request.model.scene.render.specular_model = compare_.left_specular;
+                right.scene.render.specular_model = compare_.right_specular;
+                break;
+            case ui::CompareState::Mode::preset:
+                if (compare_.preset_material) right.material = *compare_.preset_material;
+                break;
+        }
+        request.compare = right;
+        request.split = compare_.split;
+    }
+    return request;
+}
+
+void Editor::submit_render() {
+    if (!worker_) return;
+    RenderRequest request = make_request();
+    const bool same = last_request_ && last_request_->model == request.model && last_request_->compare == request.compare &&
+                      last_request_->split == request.split;
+    // Nothing changed: nothing is rendered. A drag that ends asks for the full image.
+    if (same && !(last_request_->interactive && !request.interactive)) return;
+    worker_->submit(request);
+    last_request_ = std::move(request);
+}
+
+void Editor::receive_render() {
+    if (!worker_) return;
+    std::optional<RenderResult> result = worker_->take();
+    if (!result) return;
+    if (!result->error.empty()) {
+        log_.error("render failed: " + result->error);
+        return;
+    }
+    const RenderSettings& settings = result->request.model.scene.render;
+    texture_->upload(result->rgb.data(), result->width, result->height, settings.width, settings.height);
+    shown_serial_ = result->serial;
+    result->rgb.clear();
+    result->rgb.shrink_to_fit();
+    shown_ = std::move(result);
+    probed_pixel_.reset();  // the inspector follows the new image
+    frames_owed_ = std::max(frames_owed_, 1);
+}
+
+const Mesh& Editor::mesh_for(const MeshSpec& spec) {
+    if (!mesh_ || !(mesh_spec_ == spec)) {
+        mesh_ = build_mesh(spec);
+        mesh_spec_ = spec;
+    }
+    return *mesh_;
+}
+
+void Editor::update_probe() {
+    if (preview_state_.hovered != probed_pixel_ || !probed_model_ || !(*probed_model_ == document_.model())) {
+        probed_pixel_ = preview_state_.hovered;
+        if (!probed_pixel_) {
+            probe_.reset();
+            probed_model_.reset();
+            return;
+        }
+        // The side of a split preview the pixel is on decides which variant it shows.
+        RenderRequest request = make_request();
+        const int split_x = int(request.split * request.model.scene.render.width + 0.5f);
+        probe_side_ = request.compare && probed_pixel_->x >= split_x ? 1 : 0;
+        probed_model_ = probe_side_ ? *request.compare : request.model;
+        probe_ = probe_pixel(probed_model_->material, probed_model_->scene, mesh_for(probed_model_->scene.mesh), probed_pixel_->x,
+                             probed_pixel_->y);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Autosave, screenshot, exit
+
+void Editor::schedule_autosave() {
+    if (autosaving_ && !(document_.model() == autosaved_))
+        autosave_due_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(int(Autosave::kDelaySeconds * 1000));
+}
+
+void Editor::autosave_if_due() {
+    if (!autosave_due_ || std::chrono::steady_clock::now() < *autosave_due_) return;
+    autosave_due_.reset();
+    try {
+        autosave_.save(format_preset(document_.to_preset()));
+        autosaved_ = document_.model();
+    } catch (const std::exception& e) {
+        log_.error(std::string("autosave failed: ") + e.what());
+    }
+}
+
+void Editor::after_render(int framebuffer_width, int framebuffer_height) {
+    if (options_.screenshot.empty() || screenshot_done_) return;
+    // The screenshot waits for the frames asked for and for the final image.
+    const bool timed_out = std::chrono::steady_clock::now() - start_ > std::chrono::seconds(60);
+    const bool final = shown_ && !shown_->coarse && !worker_->busy() && shown_serial_ == worker_->submit_count();
+    if (!timed_out && (frames_drawn_ < std::max(1, options_.frames) || !final)) return;
+    screenshot_done_ = true;
+    exit_ = true;
+    try {
+        ImageWriteOptions screen;
+        screen.color_space = "sRGB";  // a capture of what the monitor shows
+        write_image(options_.screenshot,
+                    image_from_bytes(read_framebuffer(framebuffer_width, framebuffer_height), framebuffer_width, framebuffer_height),
+                    screen);
+        if (!options_.dump_preview.empty() && texture_) {
+            write_image(options_.dump_preview,
+                        image_from_bytes(texture_->read_back(), texture_->image_width(), texture_->image_height()));
+        }
+        if (!options_.dump_layout.empty()) {
+            std::ofstream out(options_.dump_layout);
+            if (shown_) {
+                out << "preview_image " << preview_state_.image_min.x << " " << preview_state_.image_min.y << " "
+                    << preview_state_.image_max.x << " " << preview_state_.image_max.y << "\n";
+            }
+            for (const ui::WidgetRect& r : layout_)
+                out << r.label << "\t" << r.min.x << " " << r.min.y << " " << r.max.x << " " << r.max.y << "\n";
+        }
+    } catch (const std::exception& e) {
+        log_.error(std::string("screenshot failed: ") + e.what());
+        exit_code_ = 1;
+    }
+    if (timed_out) {
+        log_.error("screenshot: the preview did not finish within 60 s");
+        exit_code_ = 1;
+    }
+}
+
+int Editor::shutdown() {
+    worker_.reset();   // joins the render thread
+    texture_.reset();  // while the GL context still exists
+    if (window_) glfwGetWindowSize(window_, &settings_.window_width, &settings_.window_height);
+    settings_.wireframe = preview_state_.wireframe;
+    settings_.browse_directory = browser_.directory.string();
+    if (options_.screenshot.empty()) {
+        try {
+            save_settings(config_dir_ / "settings.ini", settings_);
+        } catch (const std::exception& e) {
+            log_.error(e.what());
+        }
+    }
+    if (autosaving_) autosave_.end_session();
+    return exit_code_;
+}
+
+}  // namespace shadelab::editor

@@ -1,0 +1,131 @@
+// The editor's state and its frame: the document, the render worker, the
+// preview texture, the panels' UI state, the dialogs, settings and autosave.
+// app.cpp owns the window and the loop and calls into this once per frame.
+#pragma once
+
+#include "core/mesh.h"
+#include "core/probe.h"
+#include "editor/app.h"
+#include "editor/autosave.h"
+#include "editor/document.h"
+#include "editor/log.h"
+#include "editor/preview_texture.h"
+#include "editor/render_worker.h"
+#include "editor/settings.h"
+#include "editor/shortcuts.h"
+#include "ui/compare_panel.h"
+#include "ui/export_panel.h"
+#include "ui/file_browser.h"
+#include "ui/panels.h"
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace shadelab::editor {
+
+class Editor {
+public:
+    explicit Editor(const AppOptions& options);
+    ~Editor();
+
+    const Settings& settings() const { return settings_; }
+    // Fonts (scaled by the monitor's content scale), theme, imgui.ini.
+    void init_imgui(float content_scale);
+    // The window exists: the preview texture can be made, and closing it asks first.
+    void attach(GLFWwindow* window);
+
+    // Blocks until there is something to draw (glfwWaitEvents), except while
+    // frames are still owed (just after input, a screenshot being prepared).
+    void wait_for_events();
+    // One ImGui frame: shortcuts, the panels, undo steps, render requests.
+    void draw();
+    // After ImGui has drawn into the back buffer: the screenshot, if due.
+    void after_render(int framebuffer_width, int framebuffer_height);
+    bool should_exit() const { return exit_; }
+    // Saves settings, ends the autosave session, frees GL objects. Returns the exit code.
+    int shutdown();
+
+    // What the last frame took (milliseconds), for the status bar.
+    double frame_milliseconds() const { return frame_ms_; }
+
+private:
+    void run_command(Command command);
+    void open_preset(const std::filesystem::path& path);
+    void save_to(const std::filesystem::path& path);
+    void save();
+    void request_close();
+
+    void draw_menu_bar();
+    void draw_controls(float top, float bottom);
+    void draw_preview(float left, float top, float right, float bottom);
+    void draw_side(float top, float bottom);
+    void draw_status_bar(float height);
+    void draw_dialogs();
+    void draw_export_panel();
+    void export_to(const std::filesystem::path& path);
+
+    void submit_render();
+    void receive_render();
+    void update_probe();
+    void schedule_autosave();
+    void autosave_if_due();
+    const Mesh& mesh_for(const MeshSpec& spec);
+    RenderRequest make_request() const;
+
+    AppOptions options_;
+    Settings settings_;
+    std::filesystem::path config_dir_;
+    std::string ini_path_;
+    Log log_;
+    Document document_;
+    Autosave autosave_;
+    std::optional<std::string> crashed_work_;
+    bool autosaving_ = false;
+    GLFWwindow* window_ = nullptr;
+
+    std::unique_ptr<RenderWorker> worker_;
+    std::unique_ptr<PreviewTexture> texture_;
+    std::optional<RenderRequest> last_request_;  // the newest submitted
+    std::optional<RenderResult> shown_;          // what the texture shows (pixels dropped)
+    std::uint64_t shown_serial_ = 0;
+
+    MeshSpec mesh_spec_;  // the UI's copy of the mesh (wireframe, inspector)
+    std::optional<Mesh> mesh_;
+
+    ui::PanelContext panel_;
+    std::vector<ui::WidgetRect> layout_;
+    ui::LightsPanelState lights_state_;
+    ui::PreviewState preview_state_;
+    ui::CompareState compare_;
+    std::optional<PixelProbe> probe_;
+    std::optional<glm::ivec2> probed_pixel_;
+    std::optional<Model> probed_model_;
+    int probe_side_ = 0;
+
+    enum class Dialog { none, open, save_as, unsaved_on_quit, restore };
+    Dialog dialog_ = Dialog::none;
+    bool dialog_opened_ = false;
+    ui::FileBrowser browser_;
+    bool show_help_ = false, show_log_ = false;
+    int select_tab_ = -1;  // a tab to bring to the front (Ctrl+E: Export)
+
+    ui::ExportPanelState export_;
+
+    std::optional<std::chrono::steady_clock::time_point> autosave_due_;
+    Model autosaved_;
+    int frames_owed_ = 3;  // ImGui needs a few frames after input to settle
+    int frames_drawn_ = 0;
+    bool exit_ = false;
+    int exit_code_ = 0;
+    bool screenshot_done_ = false;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+    std::chrono::steady_clock::time_point last_frame_ = start_;
+    double frame_ms_ = 0.0;
+};
+
+}  // namespace shadelab::editor

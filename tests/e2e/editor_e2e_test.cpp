@@ -1,0 +1,141 @@
+// The real editor under Xvfb: it starts, shows the preview, the preview's
+// texture holds exactly the pixels `shadelab render` writes, and a mouse drag
+// on a material field (xdotool) changes the preview.
+#include "cli/run.h"
+
+#include "core/image_io.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <map>
+#include <sstream>
+
+namespace shadelab {
+namespace {
+
+bool have(const char* tool) {
+    const std::string command = std::string("command -v ") + tool + " > /dev/null 2>&1";
+    return std::system(command.c_str()) == 0;
+}
+
+// Runs `script` with sh inside a fresh X server (xvfb-run, 1280x800x24),
+// with a private XDG_CONFIG_HOME. Returns the exit code.
+int run_in_xvfb(const TempDir& dir, const std::string& script) {
+    const std::string path = dir.write("script.sh", "set -e\nexport XDG_CONFIG_HOME='" + dir.path("config") +
+                                                        "'\nSHADELAB='" SHADELAB_EXE "'\n" + script);
+    const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' sh '" + path + "' > '" + dir.path("log") + "' 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+}
+
+struct Rect {
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// --dump-layout: "label<TAB>x0 y0 x1 y1" per widget, "preview_image x0 y0 x1 y1".
+std::map<std::string, Rect> read_layout(const std::string& file) {
+    std::map<std::string, Rect> rects;
+    std::istringstream in(read_file(file));
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto split = line.find_first_of("\t ");
+        if (split == std::string::npos) continue;
+        Rect r;
+        std::istringstream(line.substr(split + 1)) >> r.x0 >> r.y0 >> r.x1 >> r.y1;
+        rects.emplace(line.substr(0, split), r);
+    }
+    return rects;
+}
+
+int byte(const Image& image, int x, int y, int c) { return int(image.at(x, y)[c] * 255.0f + 0.5f); }
+
+class EditorUnderXvfb : public testing::Test {
+protected:
+    void SetUp() override {
+        if (!have("xvfb-run") || !have("xdotool") || !have("import"))
+            GTEST_SKIP() << "needs xvfb-run, xdotool and ImageMagick's import (make test installs them)";
+        preset = dir.write("red.json", R"({"shadelab": 1, "name": "Red",
+            "material": {"ka": [0.1, 0.0, 0.0], "kd": [0.8, 0.1, 0.1], "ks": [0.5, 0.5, 0.5], "shininess": 30},
+            "scene": {"render": {"width": 320, "height": 320}, "mesh": {"shape": "sphere", "stacks": 24, "slices": 48}}})");
+    }
+    TempDir dir;
+    std::string preset;
+};
+
+TEST_F(EditorUnderXvfb, ScreenshotShowsThePreviewAndItsTextureEqualsAHeadlessRender) {
+    const int code = run_in_xvfb(dir, "\"$SHADELAB\" --preset '" + preset + "' --size 1280x800 --frames 3 --screenshot '" +
+                                          dir.path("shot.png") + "' --dump-preview '" + dir.path("preview.png") +
+                                          "' --dump-layout '" + dir.path("layout.txt") + "'\n" + "\"$SHADELAB\" render '" +
+                                          preset + "' -o '" + dir.path("render.png") + "'\n");
+    ASSERT_EQ(code, 0) << read_file(dir.path("log"));
+
+    // The texture the preview shows holds exactly the headless render's pixels.
+    const Image preview = read_image(dir.path("preview.png"));
+    const Image render = read_image(dir.path("render.png"));
+    ASSERT_EQ(preview.width, 320);
+    ASSERT_EQ(preview.height, 320);
+    ASSERT_EQ(render.width, 320);
+    for (int y = 0; y < 320; ++y)
+        for (int x = 0; x < 320; ++x)
+            for (int c = 0; c < 3; ++c) ASSERT_EQ(byte(preview, x, y, c), byte(render, x, y, c)) << x << "," << y;
+
+    // The window shows that image where the layout says the preview is.
+    const Image shot = read_image(dir.path("shot.png"));
+    ASSERT_EQ(shot.width, 1280);
+    ASSERT_EQ(shot.height, 800);
+    const std::map<std::string, Rect> layout = read_layout(dir.path("layout.txt"));
+    ASSERT_TRUE(layout.count("preview_image")) << read_file(dir.path("layout.txt"));
+    const Rect r = layout.at("preview_image");
+    EXPECT_GT(r.x1 - r.x0, 400.0f) << "the preview is the largest area";
+    int compared = 0;
+    for (float v = 0.3f; v <= 0.7f; v += 0.05f)
+        for (float u = 0.3f; u <= 0.7f; u += 0.05f) {
+            const int sx = int(r.x0 + u * (r.x1 - r.x0)), sy = int(r.y0 + v * (r.y1 - r.y0));
+            const int px = int(u * 320), py = int(v * 320);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(byte(shot, sx, sy, c), byte(render, px, py, c), 12) << u << "," << v;
+            ++compared;
+        }
+    EXPECT_GT(compared, 50);
+    // The sphere's centre is red: the material, not a blank texture.
+    const int cx = int((r.x0 + r.x1) / 2), cy = int((r.y0 + r.y1) / 2);
+    EXPECT_GT(byte(shot, cx, cy, 0), 2 * byte(shot, cx, cy, 1));
+}
+
+TEST_F(EditorUnderXvfb, XdotoolDragOnAMaterialFieldChangesThePreview) {
+    // Where the widgets are, from a scripted run of the same window size.
+    ASSERT_EQ(run_in_xvfb(dir, "\"$SHADELAB\" --preset '" + preset + "' --size 1280x800 --screenshot '" + dir.path("layout.png") +
+                                   "' --dump-layout '" + dir.path("layout.txt") + "'\n"),
+              0)
+        << read_file(dir.path("log"));
+    const std::map<std::string, Rect> layout = read_layout(dir.path("layout.txt"));
+    ASSERT_TRUE(layout.count("kd") && layout.count("preview_image")) << read_file(dir.path("layout.txt"));
+    const Rect kd = layout.at("kd"), p = layout.at("preview_image");
+    const int x = int((kd.x0 + kd.x1) / 2), y = int((kd.y0 + kd.y1) / 2);  // kd's green channel
+    const int cx = int((p.x0 + p.x1) / 2), cy = int((p.y0 + p.y1) / 2);
+    std::ostringstream script;
+    script << "\"$SHADELAB\" --preset '" << preset << "' --size 1280x800 &\n"
+           << "pid=$!\n"
+           << "xdotool search --sync --name Shadelab > /dev/null\n"
+           << "sleep 1.5\n"
+           << "xdotool mousemove 5 790\n"  // off the preview, so nothing is hovered
+           << "sleep 0.5\n"
+           << "import -window root '" << dir.path("before.png") << "'\n"
+           << "xdotool mousemove " << x << " " << y << " mousedown 1\n"
+           << "sleep 0.2\n";
+    for (int step = 1; step <= 10; ++step) script << "xdotool mousemove " << x + 15 * step << " " << y << "\nsleep 0.05\n";
+    script << "xdotool mouseup 1\n"
+           << "xdotool mousemove 5 790\n"
+           << "sleep 1.5\n"
+           << "import -window root '" << dir.path("after.png") << "'\n"
+           << "kill $pid\n";
+    ASSERT_EQ(run_in_xvfb(dir, script.str()), 0) << read_file(dir.path("log"));
+    const Image before = read_image(dir.path("before.png")), after = read_image(dir.path("after.png"));
+    // kd's green channel went up by about 150 px x 0.002 = 0.3: the lit sphere is greener.
+    EXPECT_GT(byte(after, cx, cy, 1), byte(before, cx, cy, 1) + 20)
+        << "before " << byte(before, cx, cy, 1) << " after " << byte(after, cx, cy, 1);
+    EXPECT_NEAR(byte(after, cx, cy, 0), byte(before, cx, cy, 0), 3);
+}
+
+}  // namespace
+}  // namespace shadelab

@@ -1,0 +1,30 @@
+// Export: the current state as a file. The panel chooses the format and the
+// file; the editor writes it and hands back the outcome to show.
+#pragma once
+
+#include "ui/file_browser.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace shadelab::ui {
+
+enum class ExportFormat { gltf, glb, mtl, png };
+
+struct ExportPanelState {
+    ExportFormat format = ExportFormat::png;
+    FileBrowser browser{{}, "", {".png"}, false, ""};
+    bool include_mesh = true;    // glTF: the preview mesh, or the material alone
+    bool include_lights = false; // glTF: KHR_lights_punctual and the camera
+    std::string message;         // the outcome of the last export
+    bool ok = false;
+};
+
+const char* extension(ExportFormat format);
+
+// Returns the path to write when the user presses Export (or Enter in the name field).
+std::optional<std::filesystem::path> export_panel(ExportPanelState& state, const std::vector<ExportFormat>& formats);
+
+}  // namespace shadelab::ui

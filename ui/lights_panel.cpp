@@ -1,0 +1,133 @@
+// Lights: the global ambient La and the list of point and directional lights.
+#include "core/enum_names.h"
+#include "core/illumination.h"
+#include "ui/panels.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+
+namespace shadelab::ui {
+
+namespace {
+
+void light_list(PanelContext& ctx, Scene& scene, LightsPanelState& state) {
+    std::vector<Light>& lights = scene.lights;
+    const float list_height = ImGui::GetFrameHeightWithSpacing() * float(std::clamp<std::size_t>(lights.size(), 3, 8));
+    if (ImGui::BeginChild("light list", ImVec2(0, list_height), true)) {
+        for (std::size_t i = 0; i < lights.size(); ++i) {
+            ImGui::PushID(static_cast<int>(i));
+            Light& light = lights[i];
+            if (ImGui::Checkbox("##enabled", &light.enabled)) ctx.edited(light.enabled ? "enable light" : "disable light");
+            tooltip("Enabled: a disabled light contributes nothing to the sum over lights.");
+            ImGui::SameLine();
+            char name[64];
+            std::snprintf(name, sizeof name, "Light %zu  ·  %s", i + 1, enum_name(light.type).data());
+            if (ImGui::Selectable(name, state.selected == int(i))) state.selected = int(i);
+            ImGui::PopID();
+        }
+    }
+    ImGui::EndChild();
+
+    const bool has_selection = state.selected >= 0 && state.selected < int(lights.size());
+    ImGui::BeginDisabled(int(lights.size()) >= kMaxLights);
+    if (ImGui::Button("Add")) {
+        lights.push_back(Light{});
+        state.selected = int(lights.size()) - 1;
+        ctx.edited("add light");
+    }
+    ctx.place("add light");
+    tooltip("Add a white point light.");
+    ImGui::SameLine();
+    if (ImGui::Button("Duplicate") && has_selection) {
+        lights.insert(lights.begin() + state.selected + 1, lights[state.selected]);
+        ++state.selected;
+        ctx.edited("duplicate light");
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!has_selection);
+    if (ImGui::Button("Remove") && has_selection) {
+        lights.erase(lights.begin() + state.selected);
+        state.selected = std::min(state.selected, int(lights.size()) - 1);
+        ctx.edited("remove light");
+    }
+    ctx.place("remove light");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!has_selection || state.selected == 0);
+    if (ImGui::ArrowButton("up", ImGuiDir_Up)) {
+        std::swap(lights[state.selected], lights[state.selected - 1]);
+        --state.selected;
+        ctx.edited("move light up");
+    }
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!has_selection || state.selected + 1 >= int(lights.size()));
+    if (ImGui::ArrowButton("down", ImGuiDir_Down)) {
+        std::swap(lights[state.selected], lights[state.selected + 1]);
+        ++state.selected;
+        ctx.edited("move light down");
+    }
+    ImGui::EndDisabled();
+}
+
+void light_editor(PanelContext& ctx, Light& light) {
+    enum_combo(ctx, "type", light.type, EnumNames<LightType>::table,
+               "point: a light at a position, attenuated with distance by f_att.\n"
+               "directional: a light at infinity; L = −normalize(direction), f_att = 1.");
+    if (light.type == LightType::point) {
+        vector_field(ctx, "position", light.position, -1000, 1000,
+                     "The point light's position; L = normalize(position − P). Right-drag in the preview moves it.");
+    } else {
+        vector_field(ctx, "direction", light.direction, -1, 1,
+                     "The direction the light travels; L = −normalize(direction). Right-drag in the preview turns it.");
+    }
+    color_field(ctx, "Ld", light.diffuse, 10.0, "Ld: the light's diffuse colour (>= 0, may exceed 1).\nEnters f_att·Ld·kd·max(N·L, 0).");
+    color_field(ctx, "Ls", light.specular, 10.0, "Ls: the light's specular colour (>= 0, may exceed 1).\nEnters f_att·Ls·ks·spec.");
+    number_field(ctx, "intensity", light.intensity, 0.0, 100.0, "%.3f", "Multiplies Ld and Ls of this light.", 0.01f);
+
+    if (light.type != LightType::point) return;
+    section("Attenuation  f_att = min(1 / (c1 + c2·d + c3·d²), 1)");
+    Attenuation& a = light.attenuation;
+    number_field(ctx, "c1", a.c1, 0.0, 100.0, "%.3f", "c1: the constant term of f_att's denominator.", 0.01f);
+    number_field(ctx, "c2", a.c2, 0.0, 100.0, "%.4f", "c2: the linear term, c2·d.", 0.002f);
+    number_field(ctx, "c3", a.c3, 0.0, 100.0, "%.4f", "c3: the quadratic term, c3·d².", 0.001f);
+    // The light's distance to the object, which sits at the origin.
+    const float d = static_cast<float>(glm::length(light.position));
+    const float range = std::max(10.0f, 2.0f * d);
+    const float c1 = float(a.c1), c2 = float(a.c2), c3 = float(a.c3);
+    char caption[96];
+    std::snprintf(caption, sizeof caption, "f_att(d), d from 0 to %.0f; marker: this light at d = %.2f, f_att = %.3f", range, d,
+                  attenuation(c1, c2, c3, d));
+    plot_function("f_att", [=](float x) { return attenuation(c1, c2, c3, x); }, 0.0f, range, 0.0f, 1.05f, d, caption,
+                  ImVec2(0, ImGui::GetFontSize() * 5.0f));
+}
+
+}  // namespace
+
+void lights_panel(PanelContext& ctx, Scene& scene, LightsPanelState& state) {
+    section("Ambient");
+    color_field(ctx, "La", scene.ambient, 10.0,
+                "La: the one global ambient light (per RGB channel, >= 0).\nEnters the ambient term La·ka.");
+    section("Lights");
+    light_list(ctx, scene, state);
+    if (state.selected >= 0 && state.selected < int(scene.lights.size())) {
+        ImGui::PushID(state.selected);
+        char title[32];
+        std::snprintf(title, sizeof title, "Light %d", state.selected + 1);
+        section(title);
+        // Name the undo step after the light: "Light 2 c1".
+        std::string before = std::move(ctx.edit_label);
+        ctx.edit_label.clear();
+        light_editor(ctx, scene.lights[state.selected]);
+        ctx.edit_label = ctx.edit_label.empty() ? std::move(before) : std::string(title) + " " + ctx.edit_label;
+        ImGui::PopID();
+    } else {
+        ImGui::TextDisabled("No light selected.");
+    }
+}
+
+}  // namespace shadelab::ui
