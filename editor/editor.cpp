@@ -117,6 +117,7 @@ void Editor::wait_for_events() {
 // The frame
 
 void Editor::draw() {
+    receive_render();  // before the preview is laid out, so this frame shows the newest image
     layout_.clear();
     panel_.layout = options_.dump_layout.empty() ? nullptr : &layout_;
     run_command(shortcut_command());
@@ -141,7 +142,6 @@ void Editor::draw() {
         schedule_autosave();
     }
     submit_render();
-    receive_render();
     autosave_if_due();
 
     std::string title = "Shadelab — " + document_.name() + (document_.dirty() ? " *" : "");

@@ -22,8 +22,12 @@ bool have(const char* tool) {
 // Runs `script` with sh inside a fresh X server (xvfb-run, 1280x800x24),
 // with a private XDG_CONFIG_HOME. Returns the exit code.
 int run_in_xvfb(const TempDir& dir, const std::string& script) {
+    // Under ASan, Mesa's llvmpipe driver (dlopen'ed, unloaded at exit) leaves
+    // allocations LeakSanitizer cannot attribute to any module; the editor's own
+    // code runs under the leak checker in ui_tests and editor_tests.
     const std::string path = dir.write("script.sh", "set -e\nexport XDG_CONFIG_HOME='" + dir.path("config") +
-                                                        "'\nSHADELAB='" SHADELAB_EXE "'\n" + script);
+                                                        "'\nexport ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\"\n"
+                                                        "SHADELAB='" SHADELAB_EXE "'\n" + script);
     const std::string command = "xvfb-run -a -s '-screen 0 1280x800x24' sh '" + path + "' > '" + dir.path("log") + "' 2>&1";
     const int status = std::system(command.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
