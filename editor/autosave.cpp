@@ -1,6 +1,6 @@
 #include "editor/autosave.h"
 
-#include "editor/settings.h"
+#include "core/atomic_file.h"
 
 #include <signal.h>
 #include <unistd.h>

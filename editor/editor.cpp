@@ -1,5 +1,6 @@
 #include "editor/editor.h"
 
+#include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/preset.h"
 #include "ui/theme.h"

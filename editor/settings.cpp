@@ -1,6 +1,6 @@
 #include "editor/settings.h"
 
-#include <unistd.h>
+#include "core/atomic_file.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -81,26 +81,6 @@ Settings load_settings(const std::filesystem::path& file, std::vector<std::strin
         }
     }
     return settings;
-}
-
-void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
-    const std::filesystem::path temporary = file.string() + ".tmp-" + std::to_string(getpid());
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            std::filesystem::remove(temporary, ec);
-            throw std::runtime_error(file.string() + ": cannot write");
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, file, ec);
-    if (ec) {
-        std::filesystem::remove(temporary, ec);
-        throw std::runtime_error(file.string() + ": cannot replace: " + ec.message());
-    }
 }
 
 void save_settings(const std::filesystem::path& file, const Settings& s) {

@@ -24,10 +24,7 @@ std::filesystem::path config_directory();
 // Reads `key = value` lines; unknown keys and bad values are reported in
 // `problems` and skipped, a missing file gives the defaults.
 Settings load_settings(const std::filesystem::path& file, std::vector<std::string>* problems = nullptr);
-// Writes atomically (a temporary file, then a rename). Throws std::runtime_error.
+// Writes atomically (core/atomic_file.h). Throws AtomicFileError.
 void save_settings(const std::filesystem::path& file, const Settings& settings);
-
-// Writes `text` to `file` atomically: a temporary file beside it, then a rename.
-void write_file_atomically(const std::filesystem::path& file, const std::string& text);
 
 }  // namespace shadelab::editor
