@@ -58,6 +58,12 @@ void Document::mark_saved(std::filesystem::path path, std::string name) {
     name_ = std::move(name);
 }
 
+void Document::set_file(std::filesystem::path path, std::string name) {
+    if (path.empty()) unsaved_ = true;  // no file holds this work any more
+    path_ = std::move(path);
+    name_ = std::move(name);
+}
+
 Preset Document::to_preset() const {
     Preset preset;
     preset.name = name_;

@@ -67,6 +67,8 @@ public:
     // Unsaved changes: the live model differs from what was last opened or saved.
     bool dirty() const { return unsaved_ || !(model_ == saved_); }
     void mark_saved(std::filesystem::path path, std::string name);
+    // The file moved (renamed, deleted: an empty path); unsaved changes stay unsaved.
+    void set_file(std::filesystem::path path, std::string name);
 
     const std::string& name() const { return name_; }
     const std::string& description() const { return description_; }

@@ -9,12 +9,14 @@
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
-#include <imgui_internal.h>  // FindWindowByName: the side windows' sizes lay out the preview
+#include <imgui_internal.h>
+#include <imgui_stdlib.h>  // FindWindowByName: the side windows' sizes lay out the preview
 
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <utility>
 
 namespace shadelab::editor {
 
@@ -33,7 +35,7 @@ Image image_from_bytes(const std::vector<std::uint8_t>& rgb, int width, int heig
 }  // namespace
 
 Editor::Editor(const AppOptions& options)
-    : options_(options), config_dir_(config_directory()), autosave_(config_dir_) {
+    : options_(options), config_dir_(config_directory()), autosave_(config_dir_), library_(PresetLibrary::from_environment()) {
     std::vector<std::string> problems;
     settings_ = load_settings(config_dir_ / "settings.ini", &problems);
     for (const std::string& p : problems) log_.error(p);
@@ -49,6 +51,7 @@ Editor::Editor(const AppOptions& options)
         }
     }
     preview_state_.wireframe = settings_.wireframe;
+    refresh_library();
     if (!options_.preset.empty()) {
         open_preset(options_.preset);
     } else if (!scripted && !settings_.last_preset.empty() && std::filesystem::exists(settings_.last_preset)) {
@@ -80,6 +83,7 @@ void Editor::attach(GLFWwindow* window) {
     texture_ = std::make_unique<PreviewTexture>();
     // The worker wakes the loop (glfwWaitEvents) when an image is ready.
     worker_ = std::make_unique<RenderWorker>([] { glfwPostEmptyEvent(); });
+    thumbnails_ = std::make_unique<ThumbnailRenderer>([] { glfwPostEmptyEvent(); });
     glfwSetWindowUserPointer(window, this);
     glfwSetWindowCloseCallback(window, [](GLFWwindow* w) {
         static_cast<Editor*>(glfwGetWindowUserPointer(w))->request_close();
@@ -87,13 +91,12 @@ void Editor::attach(GLFWwindow* window) {
 }
 
 void Editor::request_close() {
-    if (document_.dirty() && options_.screenshot.empty()) {
-        glfwSetWindowShouldClose(window_, GLFW_FALSE);
-        dialog_ = Dialog::unsaved_on_quit;
-        dialog_opened_ = false;
+    glfwSetWindowShouldClose(window_, GLFW_FALSE);  // the loop ends through exit_, after asking
+    if (!options_.screenshot.empty()) {
+        exit_ = true;
         return;
     }
-    exit_ = true;
+    after_unsaved_check([this] { exit_ = true; });
 }
 
 void Editor::wait_for_events() {
@@ -119,6 +122,7 @@ void Editor::wait_for_events() {
 
 void Editor::draw() {
     receive_render();  // before the preview is laid out, so this frame shows the newest image
+    receive_thumbnails();
     layout_.clear();
     panel_.layout = options_.dump_layout.empty() ? nullptr : &layout_;
     run_command(shortcut_command());
@@ -145,8 +149,12 @@ void Editor::draw() {
     submit_render();
     autosave_if_due();
 
+    // Only when it changes: setting the title is an X event, which would wake the loop.
     std::string title = "Shadelab — " + document_.name() + (document_.dirty() ? " *" : "");
-    glfwSetWindowTitle(window_, title.c_str());
+    if (title != window_title_) {
+        glfwSetWindowTitle(window_, title.c_str());
+        window_title_ = std::move(title);
+    }
     ++frames_drawn_;
 }
 
@@ -207,11 +215,26 @@ void Editor::draw_controls(float top, float bottom) {
             ui::render_panel(panel_, model.scene);
             ImGui::EndTabItem();
         }
-        if (tab("Compare", 3)) {
-            ui::compare_panel(compare_, {});
+        if (tab("Presets", 3)) {
+            const ui::PresetAction action = ui::presets_panel(
+                panel_, presets_state_, entries_, [this](const LibraryEntry& e) { return thumbnail_for(e); }, library_name_,
+                document_.dirty());
+            run_preset_action(action);
             ImGui::EndTabItem();
         }
-        if (tab("Export", 4)) {
+        if (tab("Compare", 4)) {
+            ui::compare_panel(compare_, material_presets());
+            if (compare_.mode == ui::CompareState::Mode::preset && !compare_.preset_name.empty() && !compare_.preset_material) {
+                try {
+                    compare_.preset_material = library_.load(compare_.preset_name).material.value_or(Material{});
+                } catch (const std::exception& e) {
+                    log_.error(e.what());
+                    compare_.preset_name.clear();
+                }
+            }
+            ImGui::EndTabItem();
+        }
+        if (tab("Export", 5)) {
             draw_export_panel();
             ImGui::EndTabItem();
         }
@@ -352,9 +375,43 @@ void Editor::draw_dialogs() {
     const float button = ImGui::GetFontSize() * 7.0f;
     switch (dialog_) {
         case Dialog::none: break;
-        case Dialog::open:
         case Dialog::save_as: {
-            const char* name = dialog_ == Dialog::open ? "Open preset" : "Save preset as";
+            open_popup("Save preset as");
+            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+            if (ImGui::BeginPopupModal("Save preset as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+                ImGui::Text("Save into your library (%s) as:", library_.user_dir().string().c_str());
+                if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+                ImGui::SetNextItemWidth(ImGui::GetFontSize() * 24.0f);
+                const bool enter = ImGui::InputText("##name", &save_as_name_, ImGuiInputTextFlags_EnterReturnsTrue);
+                const std::optional<std::string> problem = preset_name_problem(save_as_name_);
+                if (problem) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", problem->c_str());
+                ImGui::BeginDisabled(problem.has_value());
+                if ((ImGui::Button("Save", ImVec2(button, 0)) || enter) && !problem) {
+                    ui::PresetAction save_as;
+                    save_as.kind = ui::PresetAction::Kind::save_as;
+                    save_as.new_name = save_as_name_;
+                    run_preset_action(save_as);
+                    if (!document_.dirty()) close();
+                }
+                ImGui::EndDisabled();
+                ImGui::SameLine();
+                if (ImGui::Button("To a file…", ImVec2(button, 0))) {
+                    close();
+                    dialog_ = Dialog::save_file;
+                    browser_.file_name = save_as_name_ + ".json";
+                }
+                ImGui::SameLine();
+                if (ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+                    after_unsaved_ = nullptr;
+                    close();
+                }
+                ImGui::EndPopup();
+            }
+            break;
+        }
+        case Dialog::open:
+        case Dialog::save_file: {
+            const char* name = dialog_ == Dialog::open ? "Open preset" : "Save preset to a file";
             open_popup(name);
             ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
             ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36.0f, 0), ImGuiCond_Appearing);
@@ -388,27 +445,26 @@ void Editor::draw_dialogs() {
             }
             break;
         }
-        case Dialog::unsaved_on_quit: {
+        case Dialog::unsaved: {
             open_popup("Unsaved changes");
             ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
             if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-                ImGui::Text("%s has unsaved changes. Save them before quitting?", document_.name().c_str());
+                ImGui::Text("%s has unsaved changes. Save them first?", document_.name().c_str());
                 if (ImGui::Button("Save", ImVec2(button, 0))) {
                     close();
-                    if (document_.path().empty()) {
-                        dialog_ = Dialog::save_as;
-                    } else {
-                        save();
-                        exit_ = !document_.dirty();
-                    }
+                    save();  // an untitled document asks for a name; the action then follows the save
+                    if (!document_.dirty() && after_unsaved_) std::exchange(after_unsaved_, nullptr)();
                 }
                 ImGui::SameLine();
                 if (ImGui::Button("Discard", ImVec2(button, 0))) {
                     close();
-                    exit_ = true;
+                    if (after_unsaved_) std::exchange(after_unsaved_, nullptr)();
                 }
                 ImGui::SameLine();
-                if (ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) close();
+                if (ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+                    after_unsaved_ = nullptr;
+                    close();
+                }
                 ImGui::EndPopup();
             }
             break;
@@ -481,13 +537,15 @@ void Editor::run_command(Command command) {
         case Command::save_as:
             dialog_ = Dialog::save_as;
             dialog_opened_ = false;
-            browser_.file_name = document_.name() + ".json";
+            save_as_name_ = sanitise_preset_name(document_.name());
             break;
         case Command::open:
-            dialog_ = Dialog::open;
-            dialog_opened_ = false;
+            after_unsaved_check([this] {
+                dialog_ = Dialog::open;
+                dialog_opened_ = false;
+            });
             break;
-        case Command::export_: select_tab_ = 4; break;
+        case Command::export_: select_tab_ = 5; break;
         case Command::help: show_help_ = !show_help_; break;
     }
 }
@@ -497,6 +555,10 @@ void Editor::open_preset(const std::filesystem::path& path) {
     try {
         Preset preset = load_preset(path, &warnings);
         document_.open(preset, path);
+        library_name_.clear();
+        std::error_code ec;
+        for (const LibraryEntry& e : entries_)
+            if (std::filesystem::equivalent(e.path, path, ec)) library_name_ = e.name;
         for (const std::string& w : warnings) log_.error("warning: " + w);
         log_.info("Opened " + path.string());
         settings_.last_preset = std::filesystem::absolute(path).string();
@@ -513,20 +575,159 @@ void Editor::save_to(const std::filesystem::path& path) {
         Preset preset = document_.to_preset();
         if (document_.path().empty() || path != document_.path()) preset.name = name;
         write_file_atomically(path, format_preset(preset));
+        std::error_code ec;
         document_.mark_saved(path, preset.name);
+        library_name_.clear();
+        for (const LibraryEntry& e : entries_)
+            if (std::filesystem::equivalent(e.path, path, ec)) library_name_ = e.name;
         settings_.last_preset = std::filesystem::absolute(path).string();
         log_.info("Saved " + path.string());
+        refresh_library();
     } catch (const std::exception& e) {
         log_.error(std::string("save failed: ") + e.what());
     }
 }
 
 void Editor::save() {
+    if (!library_name_.empty()) {
+        try {
+            // A shipped preset is read-only: saving it makes the user's own copy, which shadows it.
+            Preset preset = document_.to_preset();
+            const std::filesystem::path path = library_.save(library_name_, preset);
+            document_.mark_saved(path, document_.name());
+            settings_.last_preset = path.string();
+            log_.info("Saved " + library_name_ + " to " + path.string());
+            refresh_library();
+        } catch (const std::exception& e) {
+            log_.error(std::string("save failed: ") + e.what());
+        }
+        return;
+    }
     if (document_.path().empty()) {
         run_command(Command::save_as);
         return;
     }
     save_to(document_.path());
+}
+
+void Editor::after_unsaved_check(std::function<void()> then) {
+    if (!document_.dirty()) {
+        then();
+        return;
+    }
+    after_unsaved_ = std::move(then);
+    dialog_ = Dialog::unsaved;
+    dialog_opened_ = false;
+}
+
+void Editor::refresh_library() {
+    try {
+        entries_ = library_.list();
+    } catch (const std::exception& e) {
+        log_.error(std::string("preset library: ") + e.what());
+    }
+}
+
+std::vector<std::string> Editor::material_presets() const {
+    std::vector<std::string> names;
+    for (const LibraryEntry& e : entries_)
+        if (e.has_material && e.problem.empty()) names.push_back(e.name);
+    return names;
+}
+
+void Editor::run_preset_action(const ui::PresetAction& action) {
+    using Kind = ui::PresetAction::Kind;
+    try {
+        switch (action.kind) {
+            case Kind::none: return;
+            case Kind::refresh: break;
+            case Kind::apply: {
+                std::vector<std::string> warnings;
+                const Preset preset = library_.load(action.name, &warnings);
+                for (const std::string& w : warnings) log_.error("warning: " + w);
+                Model& model = document_.model();
+                Material material = model.material;
+                Scene scene = model.scene;
+                apply_preset(preset, material, scene);
+                if (action.part != ui::ApplyPart::scene) model.material = material;
+                if (action.part != ui::ApplyPart::material) model.scene = scene;
+                const char* part = action.part == ui::ApplyPart::both ? "" : action.part == ui::ApplyPart::material ? " (material)" : " (scene)";
+                panel_.edited("apply " + action.name + part);
+                lights_state_.selected = std::min(lights_state_.selected, int(model.scene.lights.size()) - 1);
+                return;
+            }
+            case Kind::open: {
+                const std::string name = action.name;
+                after_unsaved_check([this, name] {
+                    if (const std::optional<LibraryEntry> entry = library_.find(name)) open_preset(entry->path);
+                });
+                return;
+            }
+            case Kind::save: save(); return;
+            case Kind::save_as: {
+                Preset preset = document_.to_preset();
+                preset.name = action.new_name;
+                const std::filesystem::path path = library_.save_as(action.new_name, preset);
+                document_.mark_saved(path, action.new_name);
+                library_name_ = action.new_name;
+                settings_.last_preset = path.string();
+                log_.info("Saved as " + action.new_name + " (" + path.string() + ")");
+                if (after_unsaved_) std::exchange(after_unsaved_, nullptr)();
+                break;
+            }
+            case Kind::rename: {
+                const std::filesystem::path path = library_.rename(action.name, action.new_name);
+                if (library_name_ == action.name) {
+                    library_name_ = action.new_name;
+                    document_.set_file(path, action.new_name);
+                }
+                presets_state_.selected = action.new_name;
+                log_.info("Renamed " + action.name + " to " + action.new_name);
+                break;
+            }
+            case Kind::duplicate:
+                library_.duplicate(action.name, action.new_name);
+                presets_state_.selected = action.new_name;
+                log_.info("Duplicated " + action.name + " as " + action.new_name);
+                break;
+            case Kind::remove:
+                library_.remove(action.name);
+                if (library_name_ == action.name) {
+                    // The shipped preset it shadowed (if any) is not this work: it has no file now.
+                    library_name_.clear();
+                    document_.set_file({}, document_.name());
+                }
+                log_.info("Deleted " + action.name + " (kept as a .bak file)");
+                break;
+        }
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+    }
+    refresh_library();
+}
+
+ImTextureID Editor::thumbnail_for(const LibraryEntry& entry) {
+    if (!thumbnails_) return nullptr;
+    ThumbnailSlot& slot = thumbnail_slots_[entry.path.string()];
+    std::error_code ec;
+    const std::filesystem::file_time_type modified = std::filesystem::last_write_time(entry.path, ec);
+    if (!ec && (!slot.queued || slot.requested != modified)) {
+        thumbnails_->request(entry.path, modified);
+        slot.requested = modified;
+        slot.queued = true;
+    }
+    return slot.texture ? (ImTextureID)(intptr_t)slot.texture : nullptr;
+}
+
+void Editor::receive_thumbnails() {
+    if (!thumbnails_) return;
+    for (const Thumbnail& t : thumbnails_->take()) {
+        ThumbnailSlot& slot = thumbnail_slots_[t.path.string()];
+        if (t.rgb.empty()) continue;  // the list shows why the preset is broken
+        slot.texture = make_texture(t.rgb.data(), t.size, t.size, slot.texture);
+        slot.modified = t.modified;
+        frames_owed_ = std::max(frames_owed_, 1);
+    }
 }
 
 // ---------------------------------------------------------------------------
@@ -670,8 +871,10 @@ void Editor::after_render(int framebuffer_width, int framebuffer_height) {
 }
 
 int Editor::shutdown() {
-    worker_.reset();   // joins the render thread
-    texture_.reset();  // while the GL context still exists
+    worker_.reset();      // joins the render thread
+    thumbnails_.reset();  // and the thumbnail thread
+    texture_.reset();     // GL objects go while the GL context still exists
+    for (auto& [path, slot] : thumbnail_slots_) delete_texture(slot.texture);
     if (window_) glfwGetWindowSize(window_, &settings_.window_width, &settings_.window_height);
     settings_.wireframe = preview_state_.wireframe;
     settings_.browse_directory = browser_.directory.string();

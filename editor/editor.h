@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/mesh.h"
+#include "core/preset_library.h"
 #include "core/probe.h"
 #include "editor/app.h"
 #include "editor/autosave.h"
@@ -13,12 +14,16 @@
 #include "editor/render_worker.h"
 #include "editor/settings.h"
 #include "editor/shortcuts.h"
+#include "editor/thumbnails.h"
 #include "ui/compare_panel.h"
 #include "ui/export_panel.h"
 #include "ui/file_browser.h"
 #include "ui/panels.h"
+#include "ui/presets_panel.h"
 
 #include <chrono>
+#include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -56,6 +61,13 @@ public:
 private:
     void run_command(Command command);
     void open_preset(const std::filesystem::path& path);
+    // Runs `then` at once, or after asking to save when there are unsaved changes.
+    void after_unsaved_check(std::function<void()> then);
+    void refresh_library();
+    void run_preset_action(const ui::PresetAction& action);
+    ImTextureID thumbnail_for(const LibraryEntry& entry);
+    void receive_thumbnails();
+    std::vector<std::string> material_presets() const;
     void save_to(const std::filesystem::path& path);
     void save();
     void request_close();
@@ -87,6 +99,7 @@ private:
     std::optional<std::string> crashed_work_;
     bool autosaving_ = false;
     GLFWwindow* window_ = nullptr;
+    std::string window_title_;
 
     std::unique_ptr<RenderWorker> worker_;
     std::unique_ptr<PreviewTexture> texture_;
@@ -102,12 +115,26 @@ private:
     ui::LightsPanelState lights_state_;
     ui::PreviewState preview_state_;
     ui::CompareState compare_;
+    PresetLibrary library_;
+    std::vector<LibraryEntry> entries_;
+    std::string library_name_;  // the open document's library name; empty when it is a plain file
+    ui::PresetsPanelState presets_state_;
+    std::unique_ptr<ThumbnailRenderer> thumbnails_;
+    struct ThumbnailSlot {
+        unsigned texture = 0;
+        std::filesystem::file_time_type modified{};  // of the file the texture shows
+        std::filesystem::file_time_type requested{}; // of the file last queued
+        bool queued = false;
+    };
+    std::map<std::string, ThumbnailSlot> thumbnail_slots_;  // by file path
     std::optional<PixelProbe> probe_;
     std::optional<glm::ivec2> probed_pixel_;
     std::optional<Model> probed_model_;
     int probe_side_ = 0;
 
-    enum class Dialog { none, open, save_as, unsaved_on_quit, restore };
+    enum class Dialog { none, open, save_as, save_file, unsaved, restore };
+    std::function<void()> after_unsaved_;  // what the unsaved-changes question was asked for
+    std::string save_as_name_;
     Dialog dialog_ = Dialog::none;
     bool dialog_opened_ = false;
     ui::FileBrowser browser_;

@@ -45,6 +45,23 @@ std::vector<std::uint8_t> PreviewTexture::read_back() const {
     return image;
 }
 
+unsigned make_texture(const std::uint8_t* rgb, int width, int height, unsigned reuse) {
+    GLuint texture = reuse;
+    if (!texture) glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb);
+    return texture;
+}
+
+void delete_texture(unsigned texture) {
+    GLuint t = texture;
+    if (t) glDeleteTextures(1, &t);
+}
+
 std::vector<std::uint8_t> read_framebuffer(int width, int height) {
     std::vector<std::uint8_t> flipped(std::size_t(width) * height * 3), rows(flipped.size());
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

@@ -35,6 +35,10 @@ private:
     int image_width_ = 0, image_height_ = 0;
 };
 
+// A small RGB texture of its own (preset thumbnails); 0 when it cannot be made.
+unsigned make_texture(const std::uint8_t* rgb, int width, int height, unsigned reuse = 0);
+void delete_texture(unsigned texture);
+
 // The window's back buffer (before the swap) as RGB rows from the top.
 std::vector<std::uint8_t> read_framebuffer(int width, int height);
 
