@@ -10,6 +10,7 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <chrono>
 #include <cstdio>
 #include <string>
 
@@ -57,6 +58,7 @@ int run_editor(const AppOptions& options) {
     while (!editor.should_exit()) {
         // Sleep until something happens: input, a finished render, the autosave's time.
         editor.wait_for_events();
+        const auto frame_start = std::chrono::steady_clock::now();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
@@ -69,6 +71,7 @@ int run_editor(const AppOptions& options) {
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
         editor.after_render(fb_width, fb_height);  // the screenshot reads the back buffer here
+        editor.set_frame_time(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count());
         glfwSwapBuffers(window);
     }
 

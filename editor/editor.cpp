@@ -112,9 +112,6 @@ void Editor::wait_for_events() {
     }
     // Whatever woke us, ImGui needs a couple of frames to settle hover and layout.
     frames_owed_ = frames_owed_ > 0 ? frames_owed_ - 1 : 2;
-    const auto now = std::chrono::steady_clock::now();
-    frame_ms_ = std::chrono::duration<double, std::milli>(now - last_frame_).count();
-    last_frame_ = now;
 }
 
 // ---------------------------------------------------------------------------
@@ -321,6 +318,9 @@ void Editor::draw_status_bar(float height) {
         } else {
             ImGui::TextUnformatted("rendering…");
         }
+        ImGui::SameLine();
+        ImGui::TextDisabled("  ·  UI %.1f ms/frame", frame_ms_);
+        ui::tooltip("Time the UI thread spent on the last frame (layout, texture upload, drawing); the render runs on the worker.");
         ImGui::SameLine();
         ImGui::TextDisabled("  ·  %s%s", document_.name().c_str(), document_.dirty() ? " * (unsaved changes)" : "");
         if (const Log::Entry* entry = log_.recent(10.0)) {

@@ -55,8 +55,8 @@ public:
     // Saves settings, ends the autosave session, frees GL objects. Returns the exit code.
     int shutdown();
 
-    // What the last frame took (milliseconds), for the status bar.
-    double frame_milliseconds() const { return frame_ms_; }
+    // What drawing the last frame took on the UI thread (milliseconds), for the status bar.
+    void set_frame_time(double milliseconds) { frame_ms_ = milliseconds; }
 
 private:
     void run_command(Command command);
@@ -151,7 +151,6 @@ private:
     int exit_code_ = 0;
     bool screenshot_done_ = false;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-    std::chrono::steady_clock::time_point last_frame_ = start_;
     double frame_ms_ = 0.0;
 };
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace shadelab::ui {
 
@@ -101,6 +102,24 @@ void preview_panel(PanelContext& ctx, Scene& scene, const PreviewImage& image, P
         draw->AddRectFilled(origin, end, IM_COL32(20, 20, 24, 255));
     }
     if (state.wireframe && mesh) draw_wireframe(draw, *mesh, scene, origin, size);
+    const Projection projection = make_projection(scene.camera, scene.render.width, scene.render.height);
+    const auto to_screen = [&](const Vec3& p, ImVec2& out) {
+        const glm::vec4 c = projection.to_clip(glm::vec3(p));
+        if (!(c.w >= kNearPlane)) return false;
+        out = ImVec2(origin.x + (c.x / c.w + 1.0f) * 0.5f * size.x, origin.y + (1.0f - c.y / c.w) * 0.5f * size.y);
+        return true;
+    };
+    // The selected point light, where right-drag moves it.
+    if (selected_light >= 0 && selected_light < int(scene.lights.size())) {
+        const Light& light = scene.lights[selected_light];
+        ImVec2 at;
+        if (light.type == LightType::point && to_screen(light.position, at) && at.x >= origin.x && at.x <= end.x &&
+            at.y >= origin.y && at.y <= end.y) {
+            draw->AddCircle(at, 7.0f, IM_COL32(255, 200, 90, 230), 16, 2.0f);
+            const std::string label = std::to_string(selected_light + 1);
+            draw->AddText(ImVec2(at.x + 9, at.y - 9), IM_COL32(255, 200, 90, 230), label.c_str());
+        }
+    }
     if (image.split >= 0.0f && image.split <= 1.0f) {
         const float x = origin.x + image.split * size.x;
         draw->AddLine(ImVec2(x, origin.y), ImVec2(x, end.y), IM_COL32(255, 255, 255, 200), 1.5f);
@@ -112,6 +131,21 @@ void preview_panel(PanelContext& ctx, Scene& scene, const PreviewImage& image, P
         const int x = int(std::floor((io.MousePos.x - origin.x) / size.x * scene.render.width));
         const int y = int(std::floor((io.MousePos.y - origin.y) / size.y * scene.render.height));
         if (x >= 0 && y >= 0 && x < scene.render.width && y < scene.render.height) state.hovered = glm::ivec2(x, y);
+    }
+    // The inspected pixel, outlined (a small cross when pixels are smaller than the outline).
+    if (state.hovered && !ImGui::IsItemActive()) {
+        const float px = size.x / float(scene.render.width), py = size.y / float(scene.render.height);
+        const ImVec2 a(origin.x + float(state.hovered->x) * px, origin.y + float(state.hovered->y) * py);
+        const ImVec2 centre(a.x + px * 0.5f, a.y + py * 0.5f);
+        const ImU32 ink = IM_COL32(255, 255, 255, 160);
+        if (px >= 4.0f) {
+            draw->AddRect(a, ImVec2(a.x + px, a.y + py), ink);
+        } else {
+            draw->AddLine(ImVec2(centre.x - 6, centre.y), ImVec2(centre.x - 2, centre.y), ink);
+            draw->AddLine(ImVec2(centre.x + 2, centre.y), ImVec2(centre.x + 6, centre.y), ink);
+            draw->AddLine(ImVec2(centre.x, centre.y - 6), ImVec2(centre.x, centre.y - 2), ink);
+            draw->AddLine(ImVec2(centre.x, centre.y + 2), ImVec2(centre.x, centre.y + 6), ink);
+        }
     }
     if (ImGui::IsItemActive() && (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
         if (io.MouseDown[0]) {
