@@ -20,6 +20,11 @@ NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
 # ThreadSanitizer covers the code that runs on worker threads.
 TSAN_TARGETS := core_tests
 TSAN_TESTS := ThreadPool|Renderer|Properties
+# g++ 12's ThreadSanitizer cannot start when the kernel randomises more address bits
+# than it knows (vm.mmap_rnd_bits = 32: "unexpected memory mapping"). Building and
+# testing with address randomisation off, a personality every child process
+# inherits, lets it run on any kernel.
+NO_ASLR := $(shell setarch $$(uname -m) -R true 2>/dev/null && echo setarch $$(uname -m) -R)
 # Seconds each libFuzzer target runs: `make fuzz` (default 5 minutes), `make test` (20 s).
 FUZZ_SECONDS ?= 300
 
@@ -84,8 +89,8 @@ test-asan: $(SCHEMA_NODE_MODULES) build/asan/build.ninja
 	ctest --preset asan -j $(JOBS)
 
 test-tsan: build/tsan/build.ninja
-	cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
-	ctest --preset tsan -j $(JOBS) -R '$(TSAN_TESTS)'
+	$(NO_ASLR) cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
+	$(NO_ASLR) ctest --preset tsan -j $(JOBS) -R '$(TSAN_TESTS)'
 
 test-fuzz: build/fuzz/build.ninja
 	cmake --build --preset fuzz -j $(JOBS)
