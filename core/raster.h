@@ -37,6 +37,23 @@ struct ScreenTriangle {
 void setup_triangle(const glm::vec4 clip[3], std::uint32_t source, int width, int height,
                     std::vector<ScreenTriangle>& out);
 
+// A vertex projected to pixels and snapped exactly as setup_triangle does it,
+// when it needs no clipping (in front of the near plane, inside the guard band).
+// The renderer projects each vertex once and sets up the triangles whose three
+// vertices are projected from them, rather than projecting each vertex once per
+// triangle that uses it (about six times in a closed mesh).
+struct ScreenVertex {
+    std::int64_t x, y;  // fixed point, kSubpixelBits fractional bits, y down
+    float inv_w;
+    bool projected;     // false: a triangle using it goes through setup_triangle's clipper
+};
+ScreenVertex project_vertex(const glm::vec4& clip, int width, int height);
+
+// setup_triangle for a triangle whose three vertices are all `projected`: the same
+// screen triangle, or none if it faces away or covers no pixel centre.
+void setup_projected_triangle(const ScreenVertex vertex[3], std::uint32_t source, int width, int height,
+                              std::vector<ScreenTriangle>& out);
+
 // Screen-space barycentrics of a covered pixel centre.
 struct Coverage {
     int x, y;

@@ -15,9 +15,9 @@ namespace shadelab {
 
 namespace {
 
-constexpr int kBandRows = 16;               // rows per unit of parallel raster work
-constexpr std::size_t kVertexGrain = 4096;  // vertices per unit of parallel vertex work
-constexpr std::size_t kTriangleGrain = 8192;
+constexpr int kBandRows = 16;                  // rows per unit of parallel raster work
+constexpr std::size_t kMaxVertexGrain = 4096;  // at most this many vertices per unit of parallel vertex work
+constexpr std::size_t kMaxTriangleGrain = 8192;
 
 // Runs body(i) for i in [0, count), on the pool when there is one. The body is
 // passed by reference so that no std::function allocates per frame.
@@ -32,6 +32,12 @@ void parallel(ThreadPool* pool, std::size_t count, Body&& body) {
 
 // Splits [0, n) into chunks of about `grain` for parallel loops.
 std::size_t chunk_count(std::size_t n, std::size_t grain) { return (n + grain - 1) / grain; }
+
+// A grain that gives every worker about four chunks of a small mesh (so that the
+// default 9024-triangle sphere does not run on one core), and at most `largest`.
+std::size_t grain_for(std::size_t n, std::size_t workers, std::size_t largest) {
+    return std::clamp<std::size_t>(chunk_count(n, 4 * workers), 256, largest);
+}
 
 glm::vec3 unit_or(glm::vec3 v, glm::vec3 fallback) {
     const float len = glm::length(v);
@@ -65,11 +71,16 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
 
     // Vertex stage: clip-space positions, and Gouraud's lighting at each vertex.
     clip_.resize(vertex_count);
+    screen_.resize(vertex_count);
     const bool gouraud = settings.shading == Shading::gouraud;
     if (gouraud) vertex_radiance_.resize(vertex_count);
-    parallel(pool_, chunk_count(vertex_count, kVertexGrain), [&](std::size_t chunk) {
-        const std::size_t begin = chunk * kVertexGrain, end = std::min(vertex_count, begin + kVertexGrain);
-        for (std::size_t v = begin; v < end; ++v) clip_[v] = projection.to_clip(mesh.positions[v]);
+    const std::size_t vertex_grain = grain_for(vertex_count, workers, kMaxVertexGrain);
+    parallel(pool_, chunk_count(vertex_count, vertex_grain), [&](std::size_t chunk) {
+        const std::size_t begin = chunk * vertex_grain, end = std::min(vertex_count, begin + vertex_grain);
+        for (std::size_t v = begin; v < end; ++v) {
+            clip_[v] = projection.to_clip(mesh.positions[v]);
+            screen_[v] = project_vertex(clip_[v], width, height);
+        }
         if (!gouraud) return;
         ShadingBatch batch;
         for (std::size_t first = begin; first < end; first += ShadingBatch::kCapacity) {
@@ -82,23 +93,30 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     });
 
     // Primitive stage: clip, project and cull each triangle; flat shading's one
-    // evaluation per polygon at its centroid with the face normal.
-    const std::size_t triangle_chunks = chunk_count(triangle_count, kTriangleGrain);
-    if (chunk_primitives_.size() < triangle_chunks) {
-        chunk_primitives_.resize(triangle_chunks);
-        chunk_pieces_.resize(triangle_chunks);
-    }
+    // evaluation per polygon at its centroid with the face normal. Each chunk of
+    // triangles then bins its screen triangles into bands of rows, so that bands
+    // can be drawn in parallel.
+    const std::size_t triangle_grain = grain_for(triangle_count, workers, kMaxTriangleGrain);
+    const std::size_t triangle_chunks = chunk_count(triangle_count, triangle_grain);
+    const std::size_t band_count = chunk_count(std::size_t(height), kBandRows);
+    if (chunks_.size() < triangle_chunks) chunks_.resize(triangle_chunks);
+    chunk_count_ = triangle_chunks;
     if (settings.shading == Shading::flat) face_radiance_.resize(triangle_count);
     parallel(pool_, triangle_chunks, [&](std::size_t chunk) {
-        std::vector<ScreenTriangle>& pieces = chunk_pieces_[chunk];
-        std::vector<Primitive>& out = chunk_primitives_[chunk];
+        std::vector<ScreenTriangle>& pieces = chunks_[chunk].pieces;
+        std::vector<Primitive>& out = chunks_[chunk].primitives;
         out.clear();
-        const std::size_t end = std::min(triangle_count, (chunk + 1) * kTriangleGrain);
-        for (std::size_t t = chunk * kTriangleGrain; t < end; ++t) {
+        const std::size_t end = std::min(triangle_count, (chunk + 1) * triangle_grain);
+        for (std::size_t t = chunk * triangle_grain; t < end; ++t) {
             const std::uint32_t* index = &mesh.indices[3 * t];
-            const glm::vec4 clip[3] = {clip_[index[0]], clip_[index[1]], clip_[index[2]]};
+            const ScreenVertex screen[3] = {screen_[index[0]], screen_[index[1]], screen_[index[2]]};
             pieces.clear();
-            setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, pieces);
+            if (screen[0].projected && screen[1].projected && screen[2].projected) {
+                setup_projected_triangle(screen, static_cast<std::uint32_t>(t), width, height, pieces);
+            } else {
+                const glm::vec4 clip[3] = {clip_[index[0]], clip_[index[1]], clip_[index[2]]};
+                setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, pieces);
+            }
             if (pieces.empty()) continue;
             if (settings.shading == Shading::flat) {
                 const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
@@ -110,15 +128,12 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
                 setup_varyings(piece, out.back().varyings, mesh, settings);
             }
         }
+        std::vector<std::vector<const Primitive*>>& bins = chunks_[chunk].bins;
+        if (bins.size() < band_count) bins.resize(band_count);
+        for (std::size_t b = 0; b < band_count; ++b) bins[b].clear();
+        for (const Primitive& p : out)
+            for (int b = p.triangle.y_min / kBandRows; b <= p.triangle.y_max / kBandRows; ++b) bins[b].push_back(&p);
     });
-
-    // Bin the screen triangles into bands of rows, so that bands can be drawn in parallel.
-    const std::size_t band_count = chunk_count(std::size_t(height), kBandRows);
-    if (bins_.size() < band_count) bins_.resize(band_count);
-    for (std::size_t b = 0; b < band_count; ++b) bins_[b].clear();
-    for (std::size_t c = 0; c < triangle_chunks; ++c)
-        for (const Primitive& p : chunk_primitives_[c])
-            for (int b = p.triangle.y_min / kBandRows; b <= p.triangle.y_max / kBandRows; ++b) bins_[b].push_back(&p);
 
     // Raster stage: each worker draws bands until none is left.
     std::atomic<std::size_t> next_band{0};
@@ -164,19 +179,23 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
     std::fill(depth, depth + pixels, 0.0f);
     std::fill(s.primitive.begin(), s.primitive.begin() + pixels, nullptr);
 
-    // Visibility pass: the z-buffer, and the winning triangle and barycentrics of each pixel.
-    for (const Primitive* primitive : bins_[row_begin / kBandRows]) {
-        const ScreenTriangle& t = primitive->triangle;
-        rasterize(t, row_begin, row_end, [&](const Coverage& c) {
-            // 1/w is linear in screen space: it is both the depth and the perspective weight.
-            const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
-            const std::size_t k = std::size_t(c.y - row_begin) * width + c.x;
-            if (!(inv_w > depth[k])) return;
-            depth[k] = inv_w;
-            s.primitive[k] = primitive;
-            s.l1[k] = c.l1;
-            s.l2[k] = c.l2;
-        });
+    // Visibility pass: the z-buffer, and the winning triangle and barycentrics of each
+    // pixel, over the band's triangles in mesh order.
+    const std::size_t band = std::size_t(row_begin / kBandRows);
+    for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
+        for (const Primitive* primitive : chunks_[chunk].bins[band]) {
+            const ScreenTriangle& t = primitive->triangle;
+            rasterize(t, row_begin, row_end, [&](const Coverage& c) {
+                // 1/w is linear in screen space: it is both the depth and the perspective weight.
+                const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
+                const std::size_t k = std::size_t(c.y - row_begin) * width + c.x;
+                if (!(inv_w > depth[k])) return;
+                depth[k] = inv_w;
+                s.primitive[k] = primitive;
+                s.l1[k] = c.l1;
+                s.l2[k] = c.l2;
+            });
+        }
     }
 
     // Shading pass: the shading model once at each visible pixel. The varyings at a

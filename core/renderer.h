@@ -66,11 +66,17 @@ private:
     Image radiance_;
     std::vector<float> depth_;
     std::vector<glm::vec4> clip_;            // per vertex
+    std::vector<ScreenVertex> screen_;       // per vertex, projected once for all its triangles
     std::vector<glm::vec3> vertex_radiance_; // per vertex, Gouraud
     std::vector<glm::vec3> face_radiance_;   // per triangle, flat
-    std::vector<std::vector<ScreenTriangle>> chunk_pieces_;   // setup_triangle's output, per chunk of triangles
-    std::vector<std::vector<Primitive>> chunk_primitives_;    // per chunk of triangles, in mesh order
-    std::vector<std::vector<const Primitive*>> bins_;         // per band of rows, in mesh order
+    // What the primitive stage makes of one chunk of the mesh's triangles.
+    struct Chunk {
+        std::vector<ScreenTriangle> pieces;                // setup_triangle's output for one triangle
+        std::vector<Primitive> primitives;                 // in mesh order
+        std::vector<std::vector<const Primitive*>> bins;   // per band of rows, in mesh order
+    };
+    std::vector<Chunk> chunks_;
+    std::size_t chunk_count_ = 0;  // chunks in use this frame
     std::vector<BandScratch> scratch_;  // one per worker
 };
 

@@ -1,8 +1,16 @@
 // A fixed set of worker threads that run the iterations of a parallel loop.
 // The caller owns the pool and hands it to whoever needs it (the renderer);
 // there is no global pool.
+//
+// A frame is a few loops back to back, each well under a millisecond, and waking
+// a sleeping thread (a futex, and on a VM an interrupt to an idle virtual CPU)
+// takes tens of microseconds. So a worker that finishes a loop, and a caller
+// waiting for the workers, poll for up to kSpin (yielding the core to anyone
+// else who wants it) before they sleep on a condition variable.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -23,6 +31,8 @@ public:
 
     unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
+    static constexpr std::chrono::microseconds kSpin{200};
+
     // Calls body(i) once for every i in [0, count), on the workers and the
     // calling thread, and returns when all calls have returned. Calls from
     // several threads at once are run one loop after another.
@@ -38,8 +48,10 @@ private:
     std::condition_variable wake_, done_;
     const std::function<void(std::size_t)>* body_ = nullptr;
     std::size_t count_ = 0, next_ = 0, finished_ = 0;
-    unsigned generation_ = 0, busy_ = 0;
-    bool stopping_ = false;
+    unsigned busy_ = 0;
+    // Written under mutex_; atomic so that spinning threads may poll them without it.
+    std::atomic<unsigned> generation_{0};
+    std::atomic<bool> stopping_{false}, loop_done_{false};
 };
 
 }  // namespace shadelab

@@ -74,5 +74,47 @@ TEST(Raster, BarycentricsSumToOneAndReproduceTheVertices) {
     EXPECT_NEAR(count, 5000, 100);  // half of the 100 x 100 viewport
 }
 
+bool same_triangle(const ScreenTriangle& a, const ScreenTriangle& b) {
+    for (int k = 0; k < 3; ++k)
+        if (a.x[k] != b.x[k] || a.y[k] != b.y[k] || a.inv_w[k] != b.inv_w[k] || a.source_bary[k] != b.source_bary[k])
+            return false;
+    return a.source == b.source && a.x_min == b.x_min && a.y_min == b.y_min && a.x_max == b.x_max && a.y_max == b.y_max;
+}
+
+TEST(Raster, ProjectedVerticesGiveTheSameTrianglesAsSetUp) {
+    // The renderer's path for unclipped triangles (vertices projected once) must
+    // produce exactly setup_triangle's screen triangles: same snapping, culling, boxes.
+    std::mt19937 random(11);
+    std::uniform_real_distribution<float> coordinate(-1.5f, 1.5f), w(0.2f, 3.0f), tiny(-0.01f, 0.01f);
+    int compared = 0, culled = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        glm::vec4 clip[3];
+        const glm::vec2 centre(coordinate(random), coordinate(random));
+        const bool small = trial % 2 == 0;  // pixel-sized triangles, like a million-triangle mesh
+        for (glm::vec4& c : clip) {
+            const float cw = w(random);
+            c = glm::vec4((centre + (small ? glm::vec2(tiny(random), tiny(random)) : glm::vec2(coordinate(random), coordinate(random)))) * cw,
+                          0.0f, cw);
+        }
+        if (trial % 97 == 0) clip[1].w = -0.5f;  // behind the eye: needs the clipper
+        const int width = 64 + trial % 200, height = 48 + trial % 150;
+        const ScreenVertex screen[3] = {project_vertex(clip[0], width, height), project_vertex(clip[1], width, height),
+                                        project_vertex(clip[2], width, height)};
+        std::vector<ScreenTriangle> expected, got;
+        setup_triangle(clip, std::uint32_t(trial), width, height, expected);
+        if (!(screen[0].projected && screen[1].projected && screen[2].projected)) {
+            EXPECT_EQ(trial % 97, 0) << "only the triangles behind the eye need clipping";
+            continue;
+        }
+        setup_projected_triangle(screen, std::uint32_t(trial), width, height, got);
+        ASSERT_EQ(got.size(), expected.size()) << trial;
+        if (got.empty()) ++culled;
+        for (std::size_t i = 0; i < got.size(); ++i) EXPECT_TRUE(same_triangle(got[i], expected[i])) << trial;
+        ++compared;
+    }
+    EXPECT_GT(compared, 19000);
+    EXPECT_GT(culled, 5000);  // back faces and triangles between pixel centres
+}
+
 }  // namespace
 }  // namespace shadelab
