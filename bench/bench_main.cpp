@@ -4,7 +4,8 @@
 //
 // --ours-only skips llvmpipe (for profiling our renderer).
 // Each scene is drawn by `ours/<scene>` (core's Renderer on a pool of one thread per
-// core) and by `llvmpipe/<scene>` (llvmpipe at its default thread count). Before the
+// core), `ours_1thread/<scene>` (the Renderer without a pool, on the calling thread)
+// and by `llvmpipe/<scene>` (llvmpipe at its default thread count). Before the
 // benchmarks, the same program runs itself once more with LP_NUM_THREADS=1 to time
 // llvmpipe on one thread (llvmpipe reads the variable once per process). At the end
 // it prints a Markdown table: medians and our time divided by llvmpipe's per scene.
@@ -88,6 +89,7 @@ struct Shared {
     std::map<std::string, double> covered_pixel_lights;  // per scene: covered pixels x lights, summed over frames
     ThreadPool pool;
     Renderer renderer{&pool};
+    Renderer single_thread;
     std::unique_ptr<Llvmpipe> gl;
 };
 
@@ -95,6 +97,13 @@ void ours(benchmark::State& state, Shared* shared, const BenchScene* scene) {
     for (auto _ : state)
         for (const Frame& f : scene->frames) benchmark::DoNotOptimize(shared->renderer.render(f.material, f.scene, *f.mesh));
     state.counters["covered_px_x_lights"] = shared->covered_pixel_lights[scene->name];
+}
+
+void ours_1thread(benchmark::State& state, Shared* shared, const BenchScene* scene) {
+    for (const Frame& f : scene->frames) shared->single_thread.render(f.material, f.scene, *f.mesh);  // buffers
+    for (auto _ : state)
+        for (const Frame& f : scene->frames)
+            benchmark::DoNotOptimize(shared->single_thread.render(f.material, f.scene, *f.mesh));
 }
 
 void llvmpipe(benchmark::State& state, Shared* shared, const BenchScene* scene) {
@@ -126,9 +135,9 @@ private:
 // (all threads) and the headline ratios, ours / llvmpipe.
 std::string summary_table(const Shared& shared, const SummaryReporter& report, const std::map<std::string, Timing>& single) {
     std::ostringstream out;
-    out << "| scene | ours (ms) | llvmpipe (ms) | **ours / llvmpipe** | llvmpipe 1 thread (ms) | ours / llvmpipe 1 thread "
-           "| ours CPU (ms) | llvmpipe CPU (ms) | CPU ratio | ns per covered pixel x light |\n";
-    out << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    out << "| scene | ours (ms) | llvmpipe (ms) | **ours / llvmpipe** | ours 1 thread (ms) | llvmpipe 1 thread (ms) "
+           "| ours / llvmpipe, 1 thread each | ours CPU (ms) | llvmpipe CPU (ms) | CPU ratio | ns per covered pixel x light |\n";
+    out << "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     const auto get = [](const std::map<std::string, Timing>& m, const std::string& k) {
         const auto it = m.find(k);
         return it == m.end() ? Timing{} : it->second;
@@ -142,13 +151,14 @@ std::string summary_table(const Shared& shared, const SummaryReporter& report, c
     const auto ratio = [](double a, double b) { return a >= 0 && b > 0 ? a / b : -1.0; };
     for (const BenchScene& scene : shared.scenes) {
         const Timing o = get(report.ms, "ours/" + scene.name), g = get(report.ms, "llvmpipe/" + scene.name);
+        const Timing o1 = get(report.ms, "ours_1thread/" + scene.name);
         const Timing g1 = get(single, scene.name);
         if (o.wall_ms < 0 && g.wall_ms < 0) continue;  // filtered out of this run
         const auto it = shared.covered_pixel_lights.find(scene.name);
         const double pl = it == shared.covered_pixel_lights.end() ? -1 : it->second;
         out << "| " << scene.name << " | " << cell(o.wall_ms, "%.3f") << " | " << cell(g.wall_ms, "%.3f") << " | **"
-            << cell(ratio(o.wall_ms, g.wall_ms), "%.3f") << "** | " << cell(g1.wall_ms, "%.3f") << " | "
-            << cell(ratio(o.wall_ms, g1.wall_ms), "%.3f") << " | " << cell(o.cpu_ms, "%.3f") << " | "
+            << cell(ratio(o.wall_ms, g.wall_ms), "%.3f") << "** | " << cell(o1.wall_ms, "%.3f") << " | "
+            << cell(g1.wall_ms, "%.3f") << " | " << cell(ratio(o1.wall_ms, g1.wall_ms), "%.3f") << " | " << cell(o.cpu_ms, "%.3f") << " | "
             << cell(g.cpu_ms, "%.3f") << " | " << cell(ratio(o.cpu_ms, g.cpu_ms), "%.3f") << " | "
             << cell(pl > 0 && o.wall_ms >= 0 ? o.wall_ms * 1e6 / pl : -1, "%.2f") << " |\n";
     }
@@ -193,6 +203,8 @@ int main(int argc, char** argv) {
         shared.covered_pixel_lights[scene.name] = covered;
         benchmark::RegisterBenchmark(("ours/" + scene.name).c_str(), ours, &shared, &scene)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+        benchmark::RegisterBenchmark(("ours_1thread/" + scene.name).c_str(), ours_1thread, &shared, &scene)
+            ->Unit(benchmark::kMillisecond)->UseRealTime();
         if (with_llvmpipe && std::all_of(scene.frames.begin(), scene.frames.end(), Llvmpipe::supports))
             benchmark::RegisterBenchmark(("llvmpipe/" + scene.name).c_str(), llvmpipe, &shared, &scene)
                 ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
