@@ -1,6 +1,7 @@
 #include "core/illumination_batch.h"
 
 #include "core/fast_pow.h"
+#include "core/multiversion.h"
 
 #include <cfloat>
 #include <cmath>
@@ -79,16 +80,7 @@ template <bool kPhong>
 
 }  // namespace
 
-// Compiled three times; the dynamic loader picks the widest the CPU runs (GCC
-// function multi-versioning), so the binary stays portable to any x86-64.
-// Not under ThreadSanitizer: the loader calls the clone's resolver before the
-// TSan runtime exists, and the resolver's instrumentation then crashes at start-up.
-#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
-#define SHADELAB_MULTIVERSIONED [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
-#else
-#define SHADELAB_MULTIVERSIONED
-#endif
-
+// Compiled for three instruction sets, chosen at run time (core/multiversion.h).
 SHADELAB_MULTIVERSIONED
 void illuminate_batch(const ShadingContext& ctx, ShadingBatch& b) {
     constexpr int kCapacity = ShadingBatch::kCapacity;

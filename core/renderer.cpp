@@ -170,6 +170,7 @@ void Renderer::setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& 
     }
 }
 
+SHADELAB_MULTIVERSIONED
 void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings,
                          BandScratch& s) {
     const int width = radiance_.width;

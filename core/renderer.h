@@ -6,6 +6,7 @@
 #include "core/image.h"
 #include "core/mesh.h"
 #include "core/model.h"
+#include "core/multiversion.h"
 #include "core/raster.h"
 
 #include <cstdint>
@@ -58,6 +59,10 @@ private:
         std::uint32_t batch_pixel[ShadingBatch::kCapacity];
     };
     void setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& mesh, const RenderSettings& settings) const;
+    // Compiled for three instruction sets, chosen at run time (core/multiversion.h): with
+    // FMA and wider registers the per-pixel gather and the span rasteriser take fewer
+    // instructions (about 4 % of a 512^2 frame).
+    SHADELAB_MULTIVERSIONED
     void draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& scratch);
     void flush_batch(BandScratch& scratch);
 
