@@ -387,7 +387,10 @@ std::string describe(const Json& value) {
 // The override's JSON pointer: /scene/lights/0/position.
 std::string override_pointer(const PresetOverride& o) {
     std::string pointer;
-    for (const FieldStep& s : o.steps) pointer += "/" + (s.index ? std::to_string(*s.index) : pointer_token(s.key));
+    for (const FieldStep& s : o.steps) {
+        pointer += '/';  // appended apart: g++ 12 warns (-Wrestrict, a false positive) on "/" + string here
+        pointer += s.index ? std::to_string(*s.index) : pointer_token(s.key);
+    }
     return pointer;
 }
 
@@ -463,7 +466,11 @@ PresetOverride make_override(std::string_view path, std::string_view value, cons
             if (auto dash = reason.find(" - "); dash != std::string::npos) reason = reason.substr(dash + 3);
             throw PresetError(shown_text, "", "the value is not valid JSON: " + reason);
         }
-        o.value = Json(std::string(value)).dump();
+        try {
+            o.value = Json(std::string(value)).dump();
+        } catch (const Json::type_error&) {  // a JSON string must be UTF-8 (a Latin-1 terminal, a stray byte)
+            throw PresetError(shown_text, "", "the value is not valid UTF-8 text");
+        }
     }
     return o;
 }

@@ -117,6 +117,8 @@ INSTANTIATE_TEST_SUITE_P(
                     BadSyntax{"[0]=1", "--set [0]: a path starts with a field name, not an index"},
                     BadSyntax{"material kd=1", "--set material kd: field names are letters, digits, '_' and '-', got ' '"},
                     BadSyntax{"material.kd=[1,2", "--set material.kd=[1,2: the value is not valid JSON: unexpected end of input; expected ']'"},
+                    BadSyntax{"name=caf\xe9", "--set name=caf\xe9: the value is not valid UTF-8 text"},  // found by fuzz_override
+                    BadSyntax{"mesh=t\xd1rus", "--set mesh=t\xd1rus: the value is not valid UTF-8 text"},
                     BadSyntax{"material.shininess=1e", "--set material.shininess=1e: the value is not valid JSON: invalid number; expected '+', '-', or digit after exponent; last read: '1e'"}));
 
 TEST(PresetOverrides, SceneFromARigComesFirstThenTheOverrides) {
