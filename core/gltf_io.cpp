@@ -698,7 +698,14 @@ void append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& p
         throw GltfError(source, field + ": the meshes hold more than " + std::to_string(kMaxGltfElements) +
                                     " vertices or indices in all");
 
-    for (glm::vec3& p : part.positions) p = glm::vec3(transform * glm::dvec4(p, 1.0));
+    for (std::size_t i = 0; i < part.positions.size(); ++i) {
+        const glm::dvec3 world(transform * glm::dvec4(part.positions[i], 1.0));
+        constexpr double kFloatMax = std::numeric_limits<float>::max();
+        if (!(std::abs(world.x) <= kFloatMax && std::abs(world.y) <= kFloatMax && std::abs(world.z) <= kFloatMax))
+            throw GltfError(source, field + ": the node transforms move vertex " + std::to_string(i) +
+                                        " beyond the range of a float (check the scale, matrix and translation of its nodes)");
+        part.positions[i] = glm::vec3(world);
+    }
     const glm::dmat3 linear(transform);
     const double det = glm::determinant(linear);
     if (det < 0)  // a mirroring transform turns counter-clockwise triangles clockwise: turn them back
@@ -760,6 +767,10 @@ Mesh parse_gltf_mesh(std::string_view bytes, const std::string& source, const fs
             throw GltfError(source, field + ": reached twice in the node hierarchy (a cycle or a node with two parents)");
         visited[static_cast<std::size_t>(index)] = true;
         const glm::dmat4 transform = parent * local_transform(node, field, source);
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!std::isfinite(transform[c][r]))
+                    throw GltfError(source, field + ": its transform, with its parents', is not finite (a scale or matrix too large)");
         if (node.mesh >= 0) {
             const tinygltf::Mesh& m = checked_index(model.meshes, node.mesh, "meshes", field + ".mesh", source);
             for (std::size_t p = 0; p < m.primitives.size(); ++p)

@@ -382,6 +382,13 @@ std::string document(const std::string& accessors, const std::string& views, con
            R"(], "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}]})";
 }
 
+// `text` (a document()) with other nodes; node 0 is the only root.
+std::string with_nodes(std::string text, const std::string& nodes) {
+    const std::string plain = R"("nodes": [{"mesh": 0}])";
+    text.replace(text.find(plain), plain.size(), R"("scenes": [{"nodes": [0]}], "nodes": [)" + nodes + "]");
+    return text;
+}
+
 const std::string kBuffer = R"({"byteLength": 44, "uri": ")" + data_uri(kTriangle + raw<std::uint16_t>({0, 1, 2, 0})) + R"("})";
 const std::string kViews = R"({"buffer": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 6})";
 const std::string kPositions = R"({"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"})";
@@ -450,6 +457,16 @@ std::vector<Broken> broken_files() {
         {"non-finite node transform",
          R"({"asset": {"version": "2.0"}, "nodes": [{"mesh": 0, "scale": [1, 2]}], "meshes": []})",
          "broken.gltf: nodes[0].scale: expected 3 finite numbers"},
+        // Found while fuzzing (fuzz_gltf): transforms that overflow used to end in the
+        // misleading "every vertex is at the same point".
+        {"transform overflowing to infinity",
+         with_nodes(document(kPositions + "," + kIndices, kViews, kBuffer),
+                    R"({"children": [1], "scale": [1e200, 1e200, 1e200]}, {"mesh": 0, "scale": [1e200, 1e200, 1e200]})"),
+         "broken.gltf: nodes[1]: its transform, with its parents', is not finite (a scale or matrix too large)"},
+        {"vertex beyond the range of a float",
+         with_nodes(document(kPositions + "," + kIndices, kViews, kBuffer), R"({"mesh": 0, "scale": [1e300, 1, 1]})"),
+         "broken.gltf: meshes[0].primitives[0]: the node transforms move vertex 1 beyond the range of a float (check the "
+         "scale, matrix and translation of its nodes)"},
         {"not JSON", "this is not a glTF file", "broken.gltf: ..."},
         {"nested absurdly deep", deep, "broken.gltf: the JSON is nested deeper than 128 levels"},
         {"truncated .glb", glb.substr(0, glb.size() / 2),
