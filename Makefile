@@ -84,9 +84,12 @@ test-release: $(SCHEMA_NODE_MODULES) build/release/build.ninja
 	cmake --build --preset release -j $(JOBS)
 	ctest --preset release -j $(JOBS)
 
+# ASan (gcc 12 and clang 14 alike) also segfaults at start-up in about one run
+# of four when the kernel randomises 32 bits (vm.mmap_rnd_bits = 32): its
+# tests run with address randomisation off too.
 test-asan: $(SCHEMA_NODE_MODULES) build/asan/build.ninja
 	cmake --build --preset asan -j $(JOBS)
-	ctest --preset asan -j $(JOBS)
+	$(NO_ASLR) ctest --preset asan -j $(JOBS)
 
 test-tsan: build/tsan/build.ninja
 	$(NO_ASLR) cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
@@ -94,7 +97,7 @@ test-tsan: build/tsan/build.ninja
 
 test-fuzz: build/fuzz/build.ninja
 	cmake --build --preset fuzz -j $(JOBS)
-	SHADELAB_FUZZ_SECONDS=$(FUZZ_SECONDS) ctest --preset fuzz
+	SHADELAB_FUZZ_SECONDS=$(FUZZ_SECONDS) $(NO_ASLR) ctest --preset fuzz
 
 tsan: test-deps
 	$(MAKE) --no-print-directory test-tsan

@@ -28,6 +28,13 @@ std::string lower_extension(const std::filesystem::path& path) {
 
 std::string nonempty(std::string text, const char* fallback) { return text.empty() ? fallback : text; }
 
+// OpenImageIO's messages may hold several lines: one line, "; "-separated.
+std::string one_line(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    for (std::size_t i = 0; (i = text.find('\n', i)) != std::string::npos;) text.replace(i, 1, "; ");
+    return text;
+}
+
 // A fresh name in `path`'s folder, for encode_image's private file.
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
     std::random_device random;
@@ -224,9 +231,23 @@ void draw_text(Image& image, int x, int y, std::string_view text, const TextStyl
 }
 
 std::optional<std::string> read_preset_metadata(const std::filesystem::path& path) {
-    auto in = OIIO::ImageInput::open(path.string());
-    if (!in) throw ImageIoError(path.string() + ": cannot read image: " + OIIO::geterror());
-    const std::string value = in->spec().get_string_attribute(kPresetAttribute);
+    const std::string name = path.string();
+    // Only the reader the extension names: ImageInput::open would hand a file
+    // that is not what its name says to every decoder OpenImageIO has, each of
+    // them another parser for a hostile file to reach.
+    const std::string ext = lower_extension(path);
+    auto in = ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;
+    if (!in) {
+        OIIO::geterror();  // create's "no such format" is ours to report
+        throw ImageIoError(name + ": cannot read image: no image format for the extension '" + path.extension().string() + "'");
+    }
+    OIIO::ImageSpec spec;
+    if (!in->open(name, spec))
+        throw ImageIoError(name + ": cannot read image: " +
+                           nonempty(one_line(in->geterror()), (std::string("not a valid ") + in->format_name() + " file").c_str()));
+    const std::string value = spec.get_string_attribute(kPresetAttribute);
+    in->close();
+    in->geterror();  // warnings of a damaged but readable file do not outlive it
     if (value.empty()) return std::nullopt;
     return value;
 }
