@@ -61,4 +61,12 @@ Mesh make_quad_pair();
 Mesh build_mesh(const MeshSpec& spec, const std::filesystem::path& base_dir = {},
                 std::vector<std::string>* warnings = nullptr);
 
+// A `file` mesh's path as an editor keeps it while it edits: absolute, found
+// from `preset_dir`, the folder of the preset it was read from, so the mesh
+// stays found wherever the work is saved next. Other shapes are unchanged.
+MeshSpec mesh_found_from(MeshSpec spec, const std::filesystem::path& preset_dir);
+// The path as a preset saved into `preset_dir` writes it: relative to that
+// folder when the file lies inside it (the two move together), else absolute.
+MeshSpec mesh_relative_to(MeshSpec spec, const std::filesystem::path& preset_dir);
+
 }  // namespace shadelab

@@ -3,9 +3,9 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/preset.h"
-#include "ui/theme.h"
-
 #include "core/renderer.h"
+#include "editor/export_state.h"
+#include "ui/theme.h"
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -30,6 +30,19 @@ Image image_from_bytes(const std::vector<std::uint8_t>& rgb, int width, int heig
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
         image.pixels[i] = glm::vec3(rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]) / 255.0f;
     return image;
+}
+
+// The editor keeps a file mesh's path absolute while it edits (core/mesh.h):
+// found from the folder of the preset it was read from, written relative to
+// the folder it is saved into.
+Preset found_from(Preset preset, const std::filesystem::path& preset_file) {
+    if (preset.scene) preset.scene->mesh = mesh_found_from(preset.scene->mesh, preset_file.parent_path());
+    return preset;
+}
+
+Preset relative_to(Preset preset, const std::filesystem::path& folder) {
+    if (preset.scene) preset.scene->mesh = mesh_relative_to(preset.scene->mesh, folder);
+    return preset;
 }
 
 }  // namespace
@@ -163,7 +176,7 @@ void Editor::draw_menu_bar() {
         if (ImGui::MenuItem("Save as…", "Ctrl+Shift+S")) run_command(Command::save_as);
         if (ImGui::MenuItem("Export…", "Ctrl+E")) run_command(Command::export_);
         ImGui::Separator();
-        if (ImGui::MenuItem("Quit")) request_close();
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) run_command(Command::quit);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
@@ -209,7 +222,12 @@ void Editor::draw_controls(float top, float bottom) {
             ImGui::EndTabItem();
         }
         if (tab("Render", 2)) {
-            ui::render_panel(panel_, model.scene);
+            ui::render_panel(panel_, model.scene, render_state_);
+            if (!mesh_error_.empty() && model.scene.mesh == mesh_spec_) {
+                ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1));
+                ImGui::TextWrapped("%s", mesh_error_.c_str());
+                ImGui::PopStyleColor();
+            }
             ImGui::EndTabItem();
         }
         if (tab("Presets", 3)) {
@@ -263,7 +281,7 @@ void Editor::draw_preview(float left, float top, float right, float bottom) {
         if (shown_ && shown_->request.compare) image.split = shown_->request.split;
         Model& model = document_.model();
         ui::preview_panel(panel_, model.scene, image, preview_state_, lights_state_.selected,
-                          preview_state_.wireframe ? &mesh_for(model.scene.mesh) : nullptr);
+                          preview_state_.wireframe ? mesh_for(model.scene.mesh) : nullptr);
     }
     ImGui::End();
     ImGui::PopStyleVar();
@@ -335,23 +353,23 @@ void Editor::draw_status_bar(float height) {
 }
 
 void Editor::draw_export_panel() {
-    if (auto path = ui::export_panel(export_, {ui::ExportFormat::png})) export_to(*path);
+    using ui::ExportFormat;
+    if (auto path = ui::export_panel(export_, {ExportFormat::gltf, ExportFormat::glb, ExportFormat::mtl, ExportFormat::png}))
+        export_to(*path);
 }
 
 void Editor::export_to(const std::filesystem::path& path) {
+    const Preset preset = relative_to(document_.to_preset(), path.parent_path());
+    const ExportChoice choice{export_.format, export_.include_mesh, export_.include_lights};
     try {
-        if (export_.format == ui::ExportFormat::png) {
-            // The preview at full resolution, rendered here exactly as `shadelab render` would.
-            const Model& model = document_.model();
-            Renderer renderer;
-            const Image& radiance = renderer.render(model.material, model.scene, mesh_for(model.scene.mesh));
-            ImageWriteOptions write;
-            write.preset_json = format_preset(document_.to_preset());
-            write_image(path, apply_overflow(radiance, model.scene.render.overflow), write);
-        }
+        const std::vector<std::string> warnings = export_state(path, preset, mesh_for(document_.model().scene.mesh), choice);
         export_.ok = true;
         export_.message = "Exported " + path.string();
         log_.info(export_.message);
+        for (const std::string& w : warnings) {
+            export_.message += "\nwarning: " + w;
+            log_.error("warning: " + w);
+        }
     } catch (const std::exception& e) {
         export_.ok = false;
         export_.message = std::string("Export failed: ") + e.what();
@@ -450,7 +468,7 @@ void Editor::draw_dialogs() {
             ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
             if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
                 ImGui::Text("%s has unsaved changes. Save them first?", document_.name().c_str());
-                if (ImGui::Button("Save", ImVec2(button, 0))) {
+                if (ImGui::Button("Save", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {
                     close();
                     save();  // an untitled document asks for a name; the action then follows the save
                     if (!document_.dirty() && after_unsaved_) std::exchange(after_unsaved_, nullptr)();
@@ -475,7 +493,7 @@ void Editor::draw_dialogs() {
             if (ImGui::BeginPopupModal("Restore unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
                 ImGui::TextUnformatted("Shadelab did not exit cleanly last time. Its autosaved work can be restored.");
                 ImGui::TextDisabled("%s", autosave_.file().string().c_str());
-                if (ImGui::Button("Restore", ImVec2(button, 0))) {
+                if (ImGui::Button("Restore", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {
                     try {
                         Preset preset = parse_preset(*crashed_work_, autosave_.file().string());
                         document_.restore(preset);
@@ -547,13 +565,14 @@ void Editor::run_command(Command command) {
             break;
         case Command::export_: select_tab_ = 5; break;
         case Command::help: show_help_ = !show_help_; break;
+        case Command::quit: request_close(); break;
     }
 }
 
 void Editor::open_preset(const std::filesystem::path& path) {
     std::vector<std::string> warnings;
     try {
-        Preset preset = load_preset(path, &warnings);
+        const Preset preset = found_from(load_preset(path, &warnings), path);
         document_.open(preset, path);
         library_name_.clear();
         std::error_code ec;
@@ -572,7 +591,7 @@ void Editor::open_preset(const std::filesystem::path& path) {
 void Editor::save_to(const std::filesystem::path& path) {
     try {
         const std::string name = path.stem().string();
-        Preset preset = document_.to_preset();
+        Preset preset = relative_to(document_.to_preset(), path.parent_path());
         if (document_.path().empty() || path != document_.path()) preset.name = name;
         write_file_atomically(path, format_preset(preset));
         std::error_code ec;
@@ -592,7 +611,7 @@ void Editor::save() {
     if (!library_name_.empty()) {
         try {
             // A shipped preset is read-only: saving it makes the user's own copy, which shadows it.
-            Preset preset = document_.to_preset();
+            const Preset preset = relative_to(document_.to_preset(), library_.user_dir());
             const std::filesystem::path path = library_.save(library_name_, preset);
             document_.mark_saved(path, document_.name());
             settings_.last_preset = path.string();
@@ -643,7 +662,8 @@ void Editor::run_preset_action(const ui::PresetAction& action) {
             case Kind::refresh: break;
             case Kind::apply: {
                 std::vector<std::string> warnings;
-                const Preset preset = library_.load(action.name, &warnings);
+                const std::optional<LibraryEntry> entry = library_.find(action.name);
+                const Preset preset = found_from(library_.load(action.name, &warnings), entry ? entry->path : std::filesystem::path());
                 for (const std::string& w : warnings) log_.error("warning: " + w);
                 Model& model = document_.model();
                 Material material = model.material;
@@ -665,7 +685,7 @@ void Editor::run_preset_action(const ui::PresetAction& action) {
             }
             case Kind::save: save(); return;
             case Kind::save_as: {
-                Preset preset = document_.to_preset();
+                Preset preset = relative_to(document_.to_preset(), library_.user_dir());
                 preset.name = action.new_name;
                 const std::filesystem::path path = library_.save_as(action.new_name, preset);
                 document_.mark_saved(path, action.new_name);
@@ -788,12 +808,18 @@ void Editor::receive_render() {
     frames_owed_ = std::max(frames_owed_, 1);
 }
 
-const Mesh& Editor::mesh_for(const MeshSpec& spec) {
-    if (!mesh_ || !(mesh_spec_ == spec)) {
+const Mesh* Editor::mesh_for(const MeshSpec& spec) {
+    if (mesh_spec_ == spec && (mesh_ || !mesh_error_.empty())) return mesh_ ? &*mesh_ : nullptr;
+    mesh_spec_ = spec;
+    mesh_.reset();
+    mesh_error_.clear();
+    try {
         mesh_ = build_mesh(spec);
-        mesh_spec_ = spec;
+    } catch (const std::exception& e) {
+        mesh_error_ = e.what();
+        log_.error("mesh: " + mesh_error_);
     }
-    return *mesh_;
+    return mesh_ ? &*mesh_ : nullptr;
 }
 
 void Editor::update_probe() {
@@ -809,8 +835,9 @@ void Editor::update_probe() {
         const int split_x = int(request.split * request.model.scene.render.width + 0.5f);
         probe_side_ = request.compare && probed_pixel_->x >= split_x ? 1 : 0;
         probed_model_ = probe_side_ ? *request.compare : request.model;
-        probe_ = probe_pixel(probed_model_->material, probed_model_->scene, mesh_for(probed_model_->scene.mesh), probed_pixel_->x,
-                             probed_pixel_->y);
+        const Mesh* mesh = mesh_for(probed_model_->scene.mesh);
+        if (mesh) probe_ = probe_pixel(probed_model_->material, probed_model_->scene, *mesh, probed_pixel_->x, probed_pixel_->y);
+        else probe_.reset();
     }
 }
 

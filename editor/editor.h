@@ -86,7 +86,8 @@ private:
     void update_probe();
     void schedule_autosave();
     void autosave_if_due();
-    const Mesh& mesh_for(const MeshSpec& spec);
+    // The mesh a spec names, built once per spec; null when it cannot be built (mesh_error_ says why).
+    const Mesh* mesh_for(const MeshSpec& spec);
     RenderRequest make_request() const;
 
     AppOptions options_;
@@ -109,10 +110,12 @@ private:
 
     MeshSpec mesh_spec_;  // the UI's copy of the mesh (wireframe, inspector)
     std::optional<Mesh> mesh_;
+    std::string mesh_error_;
 
     ui::PanelContext panel_;
     std::vector<ui::WidgetRect> layout_;
     ui::LightsPanelState lights_state_;
+    ui::RenderPanelState render_state_;
     ui::PreviewState preview_state_;
     ui::CompareState compare_;
     PresetLibrary library_;

@@ -15,6 +15,7 @@ Command shortcut_command() {
     if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) return io.KeyShift ? Command::save_as : Command::save;
     if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) return Command::open;
     if (ImGui::IsKeyPressed(GLFW_KEY_E, false)) return Command::export_;
+    if (ImGui::IsKeyPressed(GLFW_KEY_Q, false)) return Command::quit;
     return Command::none;
 }
 

@@ -5,7 +5,7 @@
 
 namespace shadelab::editor {
 
-enum class Command { none, undo, redo, save, save_as, open, export_, help };
+enum class Command { none, undo, redo, save, save_as, open, export_, help, quit };
 
 // The command the keys pressed in this frame ask for. A text field that has
 // the keyboard keeps Ctrl+Z for itself.

@@ -22,7 +22,7 @@ Thumbnail render_thumbnail(const std::filesystem::path& path, int size) {
         scene.mesh.stacks = std::min(scene.mesh.stacks, 32);
         scene.mesh.slices = std::min(scene.mesh.slices, 64);
         Renderer renderer;
-        const Image& radiance = renderer.render(material, scene, build_mesh(scene.mesh));
+        const Image& radiance = renderer.render(material, scene, build_mesh(scene.mesh, path.parent_path()));
         t.rgb = to_display_bytes(apply_overflow(radiance, scene.render.overflow));
     } catch (const std::exception& e) {
         t.error = e.what();

@@ -26,7 +26,7 @@ if(SHADELAB_GUI)
   # The editor's state, worker, settings and autosave: no window, no GL.
   file(GLOB SHADELAB_EDITOR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
   add_executable(editor_tests ${SHADELAB_EDITOR_TESTS})
-  target_link_libraries(editor_tests PRIVATE shadelab_editor GTest::gtest GTest::gtest_main)
+  target_link_libraries(editor_tests PRIVATE shadelab_editor nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   gtest_discover_tests(editor_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
   # The panels, driven headlessly on a bare ImGui context (no window).

@@ -1,5 +1,7 @@
 #include "ui/file_browser.h"
 
+#include "ui/widgets.h"
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -46,7 +48,7 @@ std::vector<Entry> list(FileBrowser& browser) {
 
 }  // namespace
 
-std::optional<std::filesystem::path> file_browser(FileBrowser& browser, float height) {
+std::optional<std::filesystem::path> file_browser(FileBrowser& browser, float height, PanelContext* ctx) {
     std::optional<std::filesystem::path> result;
     if (browser.directory.empty()) browser.directory = std::filesystem::current_path();
 
@@ -72,6 +74,7 @@ std::optional<std::filesystem::path> file_browser(FileBrowser& browser, float he
                     if (ImGui::IsMouseDoubleClicked(0)) result = browser.chosen();
                 }
             }
+            if (ctx) ctx->place("entry " + e.name);
         }
     }
     ImGui::EndChild();

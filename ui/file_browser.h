@@ -19,8 +19,11 @@ struct FileBrowser {
     std::filesystem::path chosen() const { return directory / file_name; }
 };
 
+struct PanelContext;
+
 // Draws the browser in the current window, `height` pixels tall. Returns a
 // path when the user double-clicks a file or presses Enter in the name field.
-std::optional<std::filesystem::path> file_browser(FileBrowser& browser, float height);
+// With a context, each entry's rectangle is placed as "entry NAME".
+std::optional<std::filesystem::path> file_browser(FileBrowser& browser, float height, PanelContext* ctx = nullptr);
 
 }  // namespace shadelab::ui

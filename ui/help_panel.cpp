@@ -13,6 +13,8 @@ void help_contents() {
             {"Ctrl+Shift+S", "save as"},
             {"Ctrl+O", "open a preset"},
             {"Ctrl+E", "export (glTF, glb, MTL, PNG)"},
+            {"Ctrl+Q", "quit (asks first when there are unsaved changes)"},
+            {"Enter / Escape in a question", "its first answer / cancel"},
             {"F1", "this help"},
             {"left-drag on the preview", "orbit the camera"},
             {"wheel on the preview", "zoom"},

@@ -6,6 +6,7 @@
 #include "core/mesh.h"
 #include "core/model.h"
 #include "core/probe.h"
+#include "ui/file_browser.h"
 #include "ui/widgets.h"
 
 #include <glm/vec2.hpp>
@@ -27,9 +28,13 @@ struct LightsPanelState {
 // Lights: La, the list of lights, and the selected light's parameters with f_att(d).
 void lights_panel(PanelContext& ctx, Scene& scene, LightsPanelState& state);
 
+struct RenderPanelState {
+    bool choosing_file = false;  // the glTF file browser is open
+    FileBrowser browser{{}, "", {".gltf", ".glb"}, true, ""};
+};
 // Render: shading, specular model, viewer, overflow, interpolation, background,
-// mesh and tessellation, preview resolution, camera.
-void render_panel(PanelContext& ctx, Scene& scene);
+// mesh (a built-in shape or a glTF file) and tessellation, preview resolution, camera.
+void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state);
 
 // The preview image as the GPU has it: the texture holds `image_width` x
 // `image_height` pixels in its top-left corner (coarse images are smaller).

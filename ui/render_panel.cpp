@@ -4,7 +4,35 @@
 
 namespace shadelab::ui {
 
-void render_panel(PanelContext& ctx, Scene& scene) {
+namespace {
+
+// A `file` mesh: the glTF asset's path and a browser to choose another.
+void mesh_file_field(PanelContext& ctx, MeshSpec& mesh, RenderPanelState& state) {
+    const std::filesystem::path current(mesh.path);
+    ImGui::TextUnformatted(mesh.path.empty() ? "no file chosen" : current.filename().string().c_str());
+    if (!mesh.path.empty()) tooltip(mesh.path.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button(state.choosing_file ? "close browser" : "choose glTF…")) {
+        state.choosing_file = !state.choosing_file;
+        if (state.choosing_file && !mesh.path.empty()) {
+            state.browser.directory = current.parent_path();
+            state.browser.file_name = current.filename().string();
+        }
+    }
+    tooltip("A .gltf or .glb file: every primitive of every mesh node, placed by its node's transform.");
+    ctx.place("choose glTF");
+    if (mesh.path.empty()) state.choosing_file = true;
+    if (!state.choosing_file) return;
+    if (auto picked = file_browser(state.browser, ImGui::GetFontSize() * 10.0f, &ctx)) {
+        mesh.path = std::filesystem::absolute(*picked).lexically_normal().string();
+        state.choosing_file = false;
+        ctx.edited("mesh file " + picked->filename().string());
+    }
+}
+
+}  // namespace
+
+void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
     RenderSettings& render = scene.render;
     section("Shading");
     enum_combo(ctx, "shading", render.shading, EnumNames<Shading>::table,
@@ -28,12 +56,20 @@ void render_panel(PanelContext& ctx, Scene& scene) {
     section("Mesh");
     MeshSpec& mesh = scene.mesh;
     enum_combo(ctx, "shape", mesh.shape, EnumNames<MeshShape>::table, "The object the preview draws.");
-    if (mesh.shape != MeshShape::cube) {
+    if (mesh.shape == MeshShape::file) mesh_file_field(ctx, mesh, state);
+    const bool tessellated = mesh.shape == MeshShape::sphere || mesh.shape == MeshShape::torus ||
+                             mesh.shape == MeshShape::plane || mesh.shape == MeshShape::corrugated;
+    if (tessellated) {
         const bool sphere = mesh.shape == MeshShape::sphere;
-        int_field(ctx, sphere ? "stacks" : (mesh.shape == MeshShape::torus ? "tube segments" : "rows"), mesh.stacks,
-                  sphere ? 2 : 1, kMaxTessellation, "Tessellation: fewer polygons show Gouraud's artifacts.");
-        int_field(ctx, sphere ? "slices" : (mesh.shape == MeshShape::torus ? "ring segments" : "columns"), mesh.slices,
-                  sphere ? 3 : 1, kMaxTessellation, "Tessellation: fewer polygons show Gouraud's artifacts.");
+        const char* first = sphere ? "stacks" : mesh.shape == MeshShape::torus ? "tube segments" : "rows";
+        const char* second = sphere                                ? "slices"
+                             : mesh.shape == MeshShape::torus      ? "ring segments"
+                             : mesh.shape == MeshShape::corrugated ? "ridges"
+                                                                   : "columns";
+        int_field(ctx, first, mesh.stacks, sphere ? 2 : 1, kMaxTessellation,
+                  "Tessellation: fewer polygons show Gouraud's artifacts.");
+        int_field(ctx, second, mesh.slices, sphere ? 3 : 1, kMaxTessellation,
+                  "Tessellation: fewer polygons show Gouraud's artifacts.");
         if (ImGui::Button("low-poly")) {
             mesh.stacks = 6;
             mesh.slices = 10;

@@ -52,6 +52,41 @@ std::map<std::string, Rect> read_layout(const std::string& file) {
     return rects;
 }
 
+// Script lines: start the editor on `preset` in the background ($pid), wait
+// for its window, park the mouse off the preview so nothing is hovered.
+std::string start_editor(const std::string& preset) {
+    return "\"$SHADELAB\" --preset '" + preset + "' --size 1280x800 &\n"
+           "pid=$!\n"
+           "xdotool search --sync --name Shadelab > /dev/null\n"
+           "sleep 1.5\n"
+           "xdotool mousemove 5 790\n"
+           "sleep 0.5\n";
+}
+
+// Script lines: press at (x, y), drag 150 pixels right in 10 steps, release.
+// Script lines: press `keys` (e.g. "ctrl+q") and hold them for a tenth of a
+// second, as a hand does: ImGui 1.86 sees a key only if it is down at a frame.
+std::string press(const std::string& keys) {
+    std::string down, up;
+    for (std::size_t start = 0;;) {
+        const std::size_t plus = keys.find('+', start);
+        const std::string key = keys.substr(start, plus - start);
+        down += " keydown " + key;
+        up = " keyup " + key + up;
+        if (plus == std::string::npos) break;
+        start = plus + 1;
+    }
+    return "xdotool" + down + " sleep 0.15" + up + "\n";
+}
+
+std::string drag_right(int x, int y) {
+    std::ostringstream script;
+    script << "xdotool mousemove " << x << " " << y << " mousedown 1\nsleep 0.2\n";
+    for (int step = 1; step <= 10; ++step) script << "xdotool mousemove " << x + 15 * step << " " << y << "\nsleep 0.05\n";
+    script << "xdotool mouseup 1\nxdotool mousemove 5 790\n";
+    return script.str();
+}
+
 int byte(const Image& image, int x, int y, int c) { return int(image.at(x, y)[c] * 255.0f + 0.5f); }
 
 class EditorUnderXvfb : public testing::Test {
@@ -118,19 +153,8 @@ TEST_F(EditorUnderXvfb, XdotoolDragOnAMaterialFieldChangesThePreview) {
     const int x = int((kd.x0 + kd.x1) / 2), y = int((kd.y0 + kd.y1) / 2);  // kd's green channel
     const int cx = int((p.x0 + p.x1) / 2), cy = int((p.y0 + p.y1) / 2);
     std::ostringstream script;
-    script << "\"$SHADELAB\" --preset '" << preset << "' --size 1280x800 &\n"
-           << "pid=$!\n"
-           << "xdotool search --sync --name Shadelab > /dev/null\n"
-           << "sleep 1.5\n"
-           << "xdotool mousemove 5 790\n"  // off the preview, so nothing is hovered
-           << "sleep 0.5\n"
-           << "import -window root '" << dir.path("before.png") << "'\n"
-           << "xdotool mousemove " << x << " " << y << " mousedown 1\n"
-           << "sleep 0.2\n";
-    for (int step = 1; step <= 10; ++step) script << "xdotool mousemove " << x + 15 * step << " " << y << "\nsleep 0.05\n";
-    script << "xdotool mouseup 1\n"
-           << "xdotool mousemove 5 790\n"
-           << "sleep 1.5\n"
+    script << start_editor(preset) << "import -window root '" << dir.path("before.png") << "'\n"
+           << drag_right(x, y) << "sleep 1.5\n"
            << "import -window root '" << dir.path("after.png") << "'\n"
            << "kill $pid\n";
     ASSERT_EQ(run_in_xvfb(dir, script.str()), 0) << read_file(dir.path("log"));
@@ -139,6 +163,93 @@ TEST_F(EditorUnderXvfb, XdotoolDragOnAMaterialFieldChangesThePreview) {
     EXPECT_GT(byte(after, cx, cy, 1), byte(before, cx, cy, 1) + 20)
         << "before " << byte(before, cx, cy, 1) << " after " << byte(after, cx, cy, 1);
     EXPECT_NEAR(byte(after, cx, cy, 0), byte(before, cx, cy, 0), 3);
+}
+
+// Where kd's green channel field and the preview's centre are, from a scripted
+// run of the same window size.
+struct KdAndPreview {
+    int x = 0, y = 0, cx = 0, cy = 0;
+};
+
+class EditorSessions : public EditorUnderXvfb {
+protected:
+    KdAndPreview locate() {
+        EXPECT_EQ(run_in_xvfb(dir, "\"$SHADELAB\" --preset '" + preset + "' --size 1280x800 --screenshot '" +
+                                       dir.path("layout.png") + "' --dump-layout '" + dir.path("layout.txt") + "'\n"),
+                  0)
+            << read_file(dir.path("log"));
+        const std::map<std::string, Rect> layout = read_layout(dir.path("layout.txt"));
+        EXPECT_TRUE(layout.count("kd") && layout.count("preview_image")) << read_file(dir.path("layout.txt"));
+        if (!layout.count("kd") || !layout.count("preview_image")) return {};
+        const Rect kd = layout.at("kd"), p = layout.at("preview_image");
+        return {int((kd.x0 + kd.x1) / 2), int((kd.y0 + kd.y1) / 2), int((p.x0 + p.x1) / 2), int((p.y0 + p.y1) / 2)};
+    }
+};
+
+TEST_F(EditorSessions, QuittingWithUnsavedChangesAsksFirstAndACleanDocumentQuitsAtOnce) {
+    const KdAndPreview at = locate();
+    std::ostringstream script;
+    // Clean: Ctrl+Q ends the process at once.
+    script << start_editor(preset) << "xdotool mousemove 640 400\n" << press("ctrl+q")
+           << "for i in $(seq 50); do kill -0 $pid 2> /dev/null || break; sleep 0.1; done\n"
+           << "if kill -0 $pid 2> /dev/null; then echo 'a clean document did not quit'; kill $pid; exit 3; fi\n"
+           << "wait $pid\n"
+           // Edited: Ctrl+Q asks; Escape cancels the question; the editor is still running.
+           << start_editor(preset) << drag_right(at.x, at.y) << "sleep 0.5\n"
+           << "xdotool mousemove 640 400\n" << press("ctrl+q") << "sleep 1.5\n"
+           << "kill -0 $pid || { echo 'quit without asking'; exit 4; }\n"
+           << "import -window root '" << dir.path("question.png") << "'\n"
+           << press("Escape") << "sleep 1\n"
+           << "kill -0 $pid || { echo 'Escape quit'; exit 5; }\n"
+           << "import -window root '" << dir.path("cancelled.png") << "'\n"
+           << "kill $pid\n";
+    ASSERT_EQ(run_in_xvfb(dir, script.str()), 0) << read_file(dir.path("log"));
+    // The question dims the window behind it (ImGui's modal background); cancelling lifts it.
+    const Image question = read_image(dir.path("question.png")), cancelled = read_image(dir.path("cancelled.png"));
+    EXPECT_LT(byte(question, at.cx, at.cy, 1) + 10, byte(cancelled, at.cx, at.cy, 1))
+        << "question " << byte(question, at.cx, at.cy, 1) << " cancelled " << byte(cancelled, at.cx, at.cy, 1);
+}
+
+TEST_F(EditorSessions, AfterACrashTheNextStartRestoresTheAutosavedWork) {
+    const KdAndPreview at = locate();
+    std::ostringstream script;
+    script << start_editor(preset) << "import -window root '" << dir.path("before.png") << "'\n"
+           << drag_right(at.x, at.y) << "sleep 3.5\n"  // the autosave follows 2 s after the last change
+           << "kill -9 $pid\nwait $pid || true\n"
+           << start_editor(preset) << "xdotool mousemove 640 400\n" << press("Return") << "sleep 1.5\n"
+           << "xdotool mousemove 5 790\nsleep 1\n"
+           << "import -window root '" << dir.path("restored.png") << "'\n"
+           << "xdotool search --name Shadelab getwindowname > '" << dir.path("title.txt") << "'\n"
+           << "kill $pid\n";
+    ASSERT_EQ(run_in_xvfb(dir, script.str()), 0) << read_file(dir.path("log"));
+    const Image before = read_image(dir.path("before.png")), restored = read_image(dir.path("restored.png"));
+    // The restored kd is the dragged one: the sphere is greener than the preset's.
+    EXPECT_GT(byte(restored, at.cx, at.cy, 1), byte(before, at.cx, at.cy, 1) + 20)
+        << "before " << byte(before, at.cx, at.cy, 1) << " restored " << byte(restored, at.cx, at.cy, 1);
+    EXPECT_NE(read_file(dir.path("title.txt")).find(" *"), std::string::npos)
+        << "restored work is unsaved: " << read_file(dir.path("title.txt"));
+}
+
+TEST_F(EditorUnderXvfb, AGltfMeshBesideThePresetIsFoundAndPreviewedAsTheHeadlessRender) {
+    const std::string gltf_preset = dir.write("chair.json", R"({"shadelab": 1, "name": "Chair",
+            "material": {"ka": [0.1, 0.1, 0.0], "kd": [0.2, 0.6, 0.3], "ks": [0.4, 0.4, 0.4], "shininess": 15},
+            "scene": {"render": {"width": 200, "height": 160}, "mesh": {"shape": "file", "path": "meshes/torus.glb"}}})");
+    const int code = run_in_xvfb(dir, "mkdir -p '" + dir.path("meshes") + "'\n\"$SHADELAB\" export '" + preset + "' -o '" +
+                                          dir.path("meshes/torus.glb") + "' --mesh torus\n" + "cd /\n" +
+                                          "\"$SHADELAB\" --preset '" + gltf_preset + "' --size 1280x800 --frames 3 --screenshot '" +
+                                          dir.path("shot.png") + "' --dump-preview '" + dir.path("preview.png") + "'\n" +
+                                          "\"$SHADELAB\" render '" + gltf_preset + "' -o '" + dir.path("render.png") + "'\n");
+    ASSERT_EQ(code, 0) << read_file(dir.path("log"));
+    const Image preview = read_image(dir.path("preview.png")), render = read_image(dir.path("render.png"));
+    ASSERT_EQ(preview.width, 200);
+    ASSERT_EQ(preview.height, 160);
+    int covered = 0;
+    for (int y = 0; y < 160; ++y)
+        for (int x = 0; x < 200; ++x) {
+            for (int c = 0; c < 3; ++c) ASSERT_EQ(byte(preview, x, y, c), byte(render, x, y, c)) << x << "," << y;
+            covered += byte(render, x, y, 1) > 0;
+        }
+    EXPECT_GT(covered, 2000) << "the torus is drawn, not an empty frame";
 }
 
 }  // namespace

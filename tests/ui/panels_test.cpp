@@ -11,6 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
 
 namespace shadelab {
 namespace {
@@ -28,6 +31,7 @@ protected:
     HeadlessImGui imgui;
     Document document;
     ui::PanelContext ctx;
+    ui::RenderPanelState render_state;
     std::vector<ui::WidgetRect> layout;
 
     // One editor frame of `panel` over the document, then the editor's undo rule.
@@ -150,8 +154,41 @@ TEST_F(PanelTest, AttenuationFieldEditsTheSelectedLight) {
     EXPECT_EQ(document.history().back().label, "Light 1 c2");
 }
 
+TEST_F(PanelTest, ChoosingAGltfFileInTheRenderPanelSetsTheMeshToItsAbsolutePath) {
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("shadelab-ui-" + std::to_string(getpid()));
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "chair.glb") << "glTF";
+    std::ofstream(folder / "notes.txt") << "not a mesh";
+    document.model().scene.mesh = MeshSpec{MeshShape::file, 48, 96, ""};
+    document.commit("file mesh");
+    render_state.browser.directory = folder;
+
+    const auto render = [&] { frame([&](editor::Model& m) { ui::render_panel(ctx, m.scene, render_state); }); };
+    render();
+    EXPECT_TRUE(render_state.choosing_file) << "a file mesh with no file opens the browser";
+    bool listed_notes = false;
+    for (const ui::WidgetRect& r : layout) listed_notes |= r.label == "entry notes.txt";
+    EXPECT_FALSE(listed_notes) << "only .gltf and .glb files are offered";
+    const ui::WidgetRect entry = HeadlessImGui::find(layout, "entry chair.glb");
+    const float x = (entry.min.x + entry.max.x) / 2, y = (entry.min.y + entry.max.y) / 2;
+    imgui.mouse(x, y, false);
+    for (int i = 0; i < 30; ++i) render();
+    for (int click = 0; click < 2; ++click) {  // a double-click, within ImGui's 0.3 s
+        imgui.mouse(x, y, true);
+        render();
+        imgui.mouse(x, y, false);
+        render();
+    }
+    render();
+    EXPECT_EQ(document.model().scene.mesh.path, (folder / "chair.glb").string());
+    EXPECT_EQ(document.model().scene.mesh.shape, MeshShape::file);
+    EXPECT_FALSE(render_state.choosing_file);
+    EXPECT_EQ(document.history().back().label, "mesh file chair.glb");
+    std::filesystem::remove_all(folder);
+}
+
 TEST_F(PanelTest, CheckboxInRenderPanelTogglesOnce) {
-    const auto render = [&] { frame([&](editor::Model& m) { ui::render_panel(ctx, m.scene); }); };
+    const auto render = [&] { frame([&](editor::Model& m) { ui::render_panel(ctx, m.scene, render_state); }); };
     render();
     const ui::WidgetRect box = HeadlessImGui::find(layout, "perspective-correct");
     const float x = box.min.x + 6, y = (box.min.y + box.max.y) / 2;
@@ -222,6 +259,7 @@ TEST(Shortcuts, CtrlZUndoesCtrlShiftZAndCtrlYRedo) {
     EXPECT_EQ(press(GLFW_KEY_S, true, false), editor::Command::save);
     EXPECT_EQ(press(GLFW_KEY_O, true, false), editor::Command::open);
     EXPECT_EQ(press(GLFW_KEY_E, true, false), editor::Command::export_);
+    EXPECT_EQ(press(GLFW_KEY_Q, true, false), editor::Command::quit);
     EXPECT_EQ(press(GLFW_KEY_F1, false, false), editor::Command::help);
     EXPECT_EQ(press(GLFW_KEY_Z, false, false), editor::Command::none);
 }
