@@ -1,6 +1,7 @@
 #include "editor/commands/render_batch.h"
 
 #include "core/contact_sheet.h"
+#include "core/gltf_io.h"
 #include "core/image_io.h"
 #include "core/mesh.h"
 #include "core/orbit.h"
@@ -115,6 +116,9 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
             }
         }
         result.ok = true;
+    } catch (const GltfError& e) {
+        result.error = e.what();
+        result.bad_input = true;
     } catch (const std::filesystem::filesystem_error& e) {
         result.error = job.output.string() + ": cannot create the folder: " + e.code().message();
     } catch (const std::exception& e) {

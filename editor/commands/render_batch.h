@@ -25,6 +25,7 @@ struct BatchSettings {
 struct JobResult {
     bool ok = false;
     std::string error;                 // when !ok: the message, naming the file
+    bool bad_input = false;            // when !ok: an input was at fault (a mesh file missing or broken), exit 2
     double milliseconds = 0;           // the whole job: render, compose, encode, write
     double median_render_ms = 0;       // the median over --repeat of the frame's render time
     std::size_t triangles = 0;         // of the meshes rendered (summed over --compare variants)

@@ -93,7 +93,9 @@ int run_render(const RenderRequest& r) {
         run_batch(plan, settings, [&](std::size_t job, const JobResult& result) { report.job_done(plan, job, result); });
 
     std::size_t written = 0, failed = 0;
+    bool bad_mesh = false;
     for (JobResult& result : results) {
+        bad_mesh |= result.bad_input;
         if (result.ok && !result.stdout_bytes.empty() && !write_stdout(result.stdout_bytes)) {
             result.ok = false;
             std::cerr << "shadelab render: standard output: write failed\n";
@@ -106,7 +108,7 @@ int run_render(const RenderRequest& r) {
         if (!sheet.ok) ++failed;
     }
     report.finish(written, plan.bad_inputs.size(), failed);
-    if (!plan.bad_inputs.empty()) return kExitBadInput;
+    if (!plan.bad_inputs.empty() || bad_mesh) return kExitBadInput;
     return failed ? kExitFailure : kExitOk;
 }
 

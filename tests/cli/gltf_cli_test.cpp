@@ -202,11 +202,17 @@ TEST(GltfCommands, APresetCanPreviewAGltfMeshRelativeToItsFolder) {
 
     const std::string missing = dir.write("q.json", R"({"shadelab": 1, "scene": {"mesh": {"shape": "file", "path": "chair.glb"}}})");
     const CommandResult m = run_shadelab({"render", missing, "-o", dir.path("q.png")});
-    // The batch renderer reports a failed job with exit code 1 (render_batch.cpp).
-    EXPECT_NE(m.exit_code, 0);
+    // A missing mesh is a bad input, like a bad field: exit 2.
+    EXPECT_EQ(m.exit_code, 2);
     EXPECT_NE(m.err.find((fs::path(dir.path("")) / "chair.glb").string() + ": cannot open the file (missing or unreadable)"),
               std::string::npos) << m.err;
     EXPECT_FALSE(fs::exists(dir.path("q.png")));
+
+    // In a batch the good preset is still rendered, and the run exits 2.
+    const CommandResult batch = run_shadelab({"render", preset, missing, "--out-dir", dir.path("out")});
+    EXPECT_EQ(batch.exit_code, 2) << batch.err;
+    EXPECT_TRUE(fs::exists(dir.path("out/p.png")));
+    EXPECT_FALSE(fs::exists(dir.path("out/q.png")));
 }
 
 }  // namespace
