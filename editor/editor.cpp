@@ -378,25 +378,31 @@ void Editor::export_to(const std::filesystem::path& path) {
 }
 
 void Editor::draw_dialogs() {
-    const auto open_popup = [this](const char* name) {
+    const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+    // The current dialog as a modal in the middle of the window, opened once.
+    const auto begin_modal = [this, centre](const char* name, ImGuiWindowFlags flags = ImGuiWindowFlags_AlwaysAutoResize) {
         if (!dialog_opened_) {
             ImGui::OpenPopup(name);
             dialog_opened_ = true;
         }
+        ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+        if (!(flags & ImGuiWindowFlags_AlwaysAutoResize))
+            ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36.0f, 0), ImGuiCond_Appearing);
+        return ImGui::BeginPopupModal(name, nullptr, flags);
     };
-    const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
     const auto close = [this] {
         dialog_ = Dialog::none;
         dialog_opened_ = false;
         ImGui::CloseCurrentPopup();
     };
     const float button = ImGui::GetFontSize() * 7.0f;
+    const auto cancel_pressed = [button] {
+        return ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
+    };
     switch (dialog_) {
         case Dialog::none: break;
         case Dialog::save_as: {
-            open_popup("Save preset as");
-            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-            if (ImGui::BeginPopupModal("Save preset as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+            if (begin_modal("Save preset as")) {
                 ImGui::Text("Save into your library (%s) as:", library_.user_dir().string().c_str());
                 if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
                 ImGui::SetNextItemWidth(ImGui::GetFontSize() * 24.0f);
@@ -419,7 +425,7 @@ void Editor::draw_dialogs() {
                     browser_.file_name = save_as_name_ + ".json";
                 }
                 ImGui::SameLine();
-                if (ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+                if (cancel_pressed()) {
                     after_unsaved_ = nullptr;
                     close();
                 }
@@ -430,10 +436,7 @@ void Editor::draw_dialogs() {
         case Dialog::open:
         case Dialog::save_file: {
             const char* name = dialog_ == Dialog::open ? "Open preset" : "Save preset to a file";
-            open_popup(name);
-            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-            ImGui::SetNextWindowSize(ImVec2(ImGui::GetFontSize() * 36.0f, 0), ImGuiCond_Appearing);
-            if (ImGui::BeginPopupModal(name, nullptr)) {
+            if (begin_modal(name, ImGuiWindowFlags_None)) {
                 browser_.extensions = {".json"};
                 browser_.must_exist = dialog_ == Dialog::open;
                 std::optional<std::filesystem::path> chosen = ui::file_browser(browser_, ImGui::GetFontSize() * 16.0f);
@@ -441,7 +444,7 @@ void Editor::draw_dialogs() {
                 if (ImGui::Button(dialog_ == Dialog::open ? "Open" : "Save", ImVec2(button, 0)) && !browser_.file_name.empty())
                     chosen = browser_.chosen();
                 ImGui::SameLine();
-                const bool cancel = ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
+                const bool cancel = cancel_pressed();
                 if (chosen) {
                     if (dialog_ == Dialog::open) {
                         if (!std::filesystem::is_regular_file(*chosen)) {
@@ -464,9 +467,7 @@ void Editor::draw_dialogs() {
             break;
         }
         case Dialog::unsaved: {
-            open_popup("Unsaved changes");
-            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-            if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+            if (begin_modal("Unsaved changes")) {
                 ImGui::Text("%s has unsaved changes. Save them first?", document_.name().c_str());
                 if (ImGui::Button("Save", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {
                     close();
@@ -479,7 +480,7 @@ void Editor::draw_dialogs() {
                     if (after_unsaved_) std::exchange(after_unsaved_, nullptr)();
                 }
                 ImGui::SameLine();
-                if (ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+                if (cancel_pressed()) {
                     after_unsaved_ = nullptr;
                     close();
                 }
@@ -488,9 +489,7 @@ void Editor::draw_dialogs() {
             break;
         }
         case Dialog::restore: {
-            open_popup("Restore unsaved work?");
-            ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-            if (ImGui::BeginPopupModal("Restore unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+            if (begin_modal("Restore unsaved work?")) {
                 ImGui::TextUnformatted("Shadelab did not exit cleanly last time. Its autosaved work can be restored.");
                 ImGui::TextDisabled("%s", autosave_.file().string().c_str());
                 if (ImGui::Button("Restore", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ENTER, false)) {

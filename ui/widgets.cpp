@@ -47,23 +47,24 @@ bool color_field(PanelContext& ctx, const char* label, Color& color, double max,
     return changed;
 }
 
-bool number_field(PanelContext& ctx, const char* label, double& value, double min, double max, const char* format,
-                  const char* help, float speed) {
-    const bool changed = ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, &min, &max, format,
-                                           ImGuiSliderFlags_AlwaysClamp);
+bool finish_field(PanelContext& ctx, const char* label, const char* help, bool changed) {
     tooltip(help);
     ctx.place(label);
     if (changed) ctx.edited(label);
     return changed;
 }
 
+bool number_field(PanelContext& ctx, const char* label, double& value, double min, double max, const char* format,
+                  const char* help, float speed) {
+    return finish_field(ctx, label, help,
+                        ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, &min, &max, format,
+                                          ImGuiSliderFlags_AlwaysClamp));
+}
+
 bool vector_field(PanelContext& ctx, const char* label, Vec3& value, double min, double max, const char* help) {
-    const bool changed = ImGui::DragScalarN(label, ImGuiDataType_Double, &value[0], 3, 0.02f, &min, &max, "%.2f",
-                                            ImGuiSliderFlags_AlwaysClamp);
-    tooltip(help);
-    ctx.place(label);
-    if (changed) ctx.edited(label);
-    return changed;
+    return finish_field(ctx, label, help,
+                        ImGui::DragScalarN(label, ImGuiDataType_Double, &value[0], 3, 0.02f, &min, &max, "%.2f",
+                                           ImGuiSliderFlags_AlwaysClamp));
 }
 
 bool log_slider(PanelContext& ctx, const char* label, double& value, double min, double max, const char* help) {
@@ -93,19 +94,11 @@ bool log_slider(PanelContext& ctx, const char* label, double& value, double min,
 }
 
 bool int_field(PanelContext& ctx, const char* label, int& value, int min, int max, const char* help) {
-    const bool changed = ImGui::DragInt(label, &value, 0.25f, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
-    tooltip(help);
-    ctx.place(label);
-    if (changed) ctx.edited(label);
-    return changed;
+    return finish_field(ctx, label, help, ImGui::DragInt(label, &value, 0.25f, min, max, "%d", ImGuiSliderFlags_AlwaysClamp));
 }
 
 bool checkbox(PanelContext& ctx, const char* label, bool& value, const char* help) {
-    const bool changed = ImGui::Checkbox(label, &value);
-    tooltip(help);
-    ctx.place(label);
-    if (changed) ctx.edited(label);
-    return changed;
+    return finish_field(ctx, label, help, ImGui::Checkbox(label, &value));
 }
 
 void plot_function(const char* id, const std::function<float(float)>& f, float x0, float x1, float y0, float y1,

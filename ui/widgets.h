@@ -47,6 +47,10 @@ bool log_slider(PanelContext& ctx, const char* label, double& value, double min,
 bool int_field(PanelContext& ctx, const char* label, int& value, int min, int max, const char* help);
 bool checkbox(PanelContext& ctx, const char* label, bool& value, const char* help);
 
+// What every single-item field does after drawing it: its tooltip, its place
+// in the layout, and the edit's name for the undo history. Returns `changed`.
+bool finish_field(PanelContext& ctx, const char* label, const char* help, bool changed);
+
 // A combo over an enumeration's names (core/enum_names.h).
 template <class E, class Table>
 bool enum_combo(PanelContext& ctx, const char* label, E& value, const Table& table, const char* help) {
@@ -65,10 +69,7 @@ bool enum_combo(PanelContext& ctx, const char* label, E& value, const Table& tab
         }
         ImGui::EndCombo();
     }
-    tooltip(help);
-    ctx.place(label);
-    if (changed) ctx.edited(label);
-    return changed;
+    return finish_field(ctx, label, help, changed);
 }
 
 // A plot of y = f(x) for x in [x0, x1], y in [y0, y1], with an optional
