@@ -93,7 +93,7 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
     OIIO::ImageSpec spec(image.width, image.height, 3, type);
     if (!options.preset_json.empty()) spec.attribute(kPresetAttribute, options.preset_json);
     spec.attribute("Software", "Shadelab");
-    if (!floating) spec.attribute("oiio:ColorSpace", options.color_space);  // by default display values, written without gamma
+    if (!floating) spec.attribute("oiio:ColorSpace", options.color_space);  // display values, shown as they are
 
     // Floating-point formats get radiance as it is; integer formats get display
     // values in [0,1], quantised here as round(max * I) so no library rounding rule applies.

@@ -24,9 +24,11 @@ bool is_float_format(const std::filesystem::path& path);
 struct ImageWriteOptions {
     int bits = 8;                // 8 or 16 for integer formats that support both (PNG, TIFF)
     std::string preset_json;     // stored in the file's metadata when not empty
-    // Integer formats: how the values are tagged. "Linear": display values without
-    // gamma (renders); "sRGB": a capture of the screen (the editor's --screenshot).
-    std::string color_space = "Linear";
+    // Integer formats: how the values are tagged. The bytes are always round(255 I),
+    // unencoded; "sRGB" says they are display values, to be shown as they are (as
+    // the editor's preview and a fixed-function OpenGL window show them), so image
+    // viewers do not brighten them as a "Linear" (gAMA 1.0) tag would make them do.
+    std::string color_space = "sRGB";
 };
 
 // Writes atomically: a temporary file beside `path`, then a rename, so an

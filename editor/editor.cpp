@@ -869,7 +869,6 @@ void Editor::after_render(int framebuffer_width, int framebuffer_height) {
     exit_ = true;
     try {
         ImageWriteOptions screen;
-        screen.color_space = "sRGB";  // a capture of what the monitor shows
         write_image(options_.screenshot,
                     image_from_bytes(read_framebuffer(framebuffer_width, framebuffer_height), framebuffer_width, framebuffer_height),
                     screen);

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 namespace shadelab {
@@ -28,6 +29,28 @@ TEST(RenderCommand, WritesThePngAFreshRenderProduces) {
     const Image expected = apply_overflow(renderer.render(*p.material, *p.scene, build_mesh(p.scene->mesh)), Overflow::clamp);
     for (std::size_t i = 0; i < png.pixels.size(); ++i)
         for (int c = 0; c < 3; ++c) ASSERT_EQ(to_display_byte(png.pixels[i][c]), to_display_byte(expected.pixels[i][c]));
+}
+
+// The PNG's chunks, read by hand: the bytes are display values, tagged sRGB, so a
+// viewer shows them as the editor does (a gAMA of 1.0 would make it brighten them).
+TEST(RenderCommand, PngIsTaggedAsDisplayValues) {
+    TempDir dir;
+    const auto preset = dir.write("p.json", R"({"shadelab": 1, "scene": {"render": {"width": 8, "height": 8}}})");
+    ASSERT_EQ(run_shadelab({"render", preset, "-o", dir.path("p.png")}).exit_code, 0);
+    const std::string png = read_file(dir.path("p.png"));
+    ASSERT_EQ(png.substr(1, 3), "PNG");
+    bool srgb = false;
+    std::uint32_t gamma = 0;
+    for (std::size_t at = 8; at + 12 <= png.size();) {
+        const auto byte = [&](std::size_t i) { return std::uint32_t(static_cast<unsigned char>(png[i])); };
+        const std::uint32_t length = byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
+        const std::string type = png.substr(at + 4, 4);
+        if (type == "sRGB") srgb = true;
+        if (type == "gAMA") gamma = byte(at + 8) << 24 | byte(at + 9) << 16 | byte(at + 10) << 8 | byte(at + 11);
+        at += 12 + length;
+    }
+    EXPECT_TRUE(srgb);
+    EXPECT_NE(gamma, 100000u) << "gAMA 1.0 (linear) would wash the image out in viewers";
 }
 
 TEST(RenderCommand, OverridesAndStats) {
