@@ -43,6 +43,13 @@ private:
 Preset parse_preset(std::string_view text, const std::string& source,
                     std::vector<std::string>* warnings = nullptr);
 
+// Every problem of preset text, each naming its field, in the order of the
+// file (empty: parse_preset accepts it). A field that cannot be read does not
+// hide the fields after it; text that is no JSON, or has no valid "shadelab"
+// version, gives that one problem.
+std::vector<PresetError> preset_problems(std::string_view text, const std::string& source,
+                                         std::vector<std::string>* warnings = nullptr);
+
 // The text of a preset file; a missing or unreadable file is a PresetError.
 std::string read_preset_text(const std::filesystem::path& path);
 

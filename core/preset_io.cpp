@@ -45,8 +45,29 @@ std::string pointer_token(const std::string& key) {
 // Walks a JSON document, knowing where it is, so every error names its field.
 class Reader {
 public:
-    Reader(const std::string& source, std::vector<std::string>* warnings, Preset& preset)
-        : source_(source), warnings_(warnings), preset_(preset) {}
+    // With `problems`, a field that cannot be read is noted there and the reading
+    // goes on with the next field (`shadelab preset validate` lists them all);
+    // without, the first problem is thrown.
+    Reader(const std::string& source, std::vector<std::string>* warnings, Preset& preset,
+           std::vector<PresetError>* problems = nullptr)
+        : source_(source), warnings_(warnings), preset_(preset), problems_(problems) {}
+
+    // Runs `read`; a problem in it is noted, when problems are collected, or thrown.
+    template <class F>
+    void recover(F&& read) {
+        if (!problems_) return read();
+        try {
+            read();
+        } catch (const PresetError& e) {
+            problems_->push_back(e);
+        }
+    }
+
+    // Calls read(value) if `object` has `key`.
+    template <class F>
+    void optional_field(const Json& object, const char* key, F&& read) {
+        if (auto it = object.find(key); it != object.end()) recover([&] { read(*it); });
+    }
 
     [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
         throw PresetError(source_, path, reason);
@@ -119,22 +140,17 @@ private:
     const std::string& source_;
     std::vector<std::string>* warnings_;
     Preset& preset_;
+    std::vector<PresetError>* problems_;
 };
-
-// Calls read(value) if `object` has `key`.
-template <class F>
-void optional_field(const Json& object, const char* key, F&& read) {
-    if (auto it = object.find(key); it != object.end()) read(*it);
-}
 
 Material read_material(Reader& r, const Json& j) {
     r.expect_object(j, "material", "/material", {"ka", "kd", "ks", "shininess"});
     Material m;
     const std::string unit = "in [0,1]";
-    optional_field(j, "ka", [&](const Json& v) { m.ka = r.vec3(v, "material.ka", 0, 1, unit); });
-    optional_field(j, "kd", [&](const Json& v) { m.kd = r.vec3(v, "material.kd", 0, 1, unit); });
-    optional_field(j, "ks", [&](const Json& v) { m.ks = r.vec3(v, "material.ks", 0, 1, unit); });
-    optional_field(j, "shininess", [&](const Json& v) {
+    r.optional_field(j, "ka", [&](const Json& v) { m.ka = r.vec3(v, "material.ka", 0, 1, unit); });
+    r.optional_field(j, "kd", [&](const Json& v) { m.kd = r.vec3(v, "material.kd", 0, 1, unit); });
+    r.optional_field(j, "ks", [&](const Json& v) { m.ks = r.vec3(v, "material.ks", 0, 1, unit); });
+    r.optional_field(j, "shininess", [&](const Json& v) {
         m.shininess = r.number(v, "material.shininess", 0, 1e6, true, "in (0, 1000000]");
     });
     return m;
@@ -148,21 +164,21 @@ Light read_light(Reader& r, const Json& j, const std::string& path, const std::s
     if (type == j.end()) r.fail(path + ".type", "required field missing (\"point\" or \"directional\")");
     light.type = r.enumeration<LightType>(*type, path + ".type");
     const double big = std::numeric_limits<double>::max();
-    optional_field(j, "position", [&](const Json& v) { light.position = r.finite_vec3(v, path + ".position"); });
-    optional_field(j, "direction", [&](const Json& v) {
+    r.optional_field(j, "position", [&](const Json& v) { light.position = r.finite_vec3(v, path + ".position"); });
+    r.optional_field(j, "direction", [&](const Json& v) {
         light.direction = r.finite_vec3(v, path + ".direction");
         if (light.direction == glm::dvec3(0.0)) r.fail(path + ".direction", "must not be [0, 0, 0]");
     });
-    optional_field(j, "diffuse", [&](const Json& v) { light.diffuse = r.vec3(v, path + ".diffuse", 0, big, ">= 0"); });
-    optional_field(j, "specular", [&](const Json& v) { light.specular = r.vec3(v, path + ".specular", 0, big, ">= 0"); });
-    optional_field(j, "intensity", [&](const Json& v) { light.intensity = r.number(v, path + ".intensity", 0, big, false, ">= 0"); });
-    optional_field(j, "enabled", [&](const Json& v) { light.enabled = r.boolean(v, path + ".enabled"); });
-    optional_field(j, "attenuation", [&](const Json& a) {
+    r.optional_field(j, "diffuse", [&](const Json& v) { light.diffuse = r.vec3(v, path + ".diffuse", 0, big, ">= 0"); });
+    r.optional_field(j, "specular", [&](const Json& v) { light.specular = r.vec3(v, path + ".specular", 0, big, ">= 0"); });
+    r.optional_field(j, "intensity", [&](const Json& v) { light.intensity = r.number(v, path + ".intensity", 0, big, false, ">= 0"); });
+    r.optional_field(j, "enabled", [&](const Json& v) { light.enabled = r.boolean(v, path + ".enabled"); });
+    r.optional_field(j, "attenuation", [&](const Json& a) {
         const std::string apath = path + ".attenuation";
         r.expect_object(a, apath, pointer + "/attenuation", {"c1", "c2", "c3"});
-        optional_field(a, "c1", [&](const Json& v) { light.attenuation.c1 = r.number(v, apath + ".c1", 0, big, false, ">= 0"); });
-        optional_field(a, "c2", [&](const Json& v) { light.attenuation.c2 = r.number(v, apath + ".c2", 0, big, false, ">= 0"); });
-        optional_field(a, "c3", [&](const Json& v) { light.attenuation.c3 = r.number(v, apath + ".c3", 0, big, false, ">= 0"); });
+        r.optional_field(a, "c1", [&](const Json& v) { light.attenuation.c1 = r.number(v, apath + ".c1", 0, big, false, ">= 0"); });
+        r.optional_field(a, "c2", [&](const Json& v) { light.attenuation.c2 = r.number(v, apath + ".c2", 0, big, false, ">= 0"); });
+        r.optional_field(a, "c3", [&](const Json& v) { light.attenuation.c3 = r.number(v, apath + ".c3", 0, big, false, ">= 0"); });
     });
     return light;
 }
@@ -171,59 +187,61 @@ Scene read_scene(Reader& r, const Json& j) {
     r.expect_object(j, "scene", "/scene", {"ambient", "lights", "camera", "mesh", "render"});
     Scene scene;
     const double big = std::numeric_limits<double>::max();
-    optional_field(j, "ambient", [&](const Json& v) { scene.ambient = r.vec3(v, "scene.ambient", 0, big, ">= 0"); });
-    optional_field(j, "lights", [&](const Json& v) {
+    r.optional_field(j, "ambient", [&](const Json& v) { scene.ambient = r.vec3(v, "scene.ambient", 0, big, ">= 0"); });
+    r.optional_field(j, "lights", [&](const Json& v) {
         if (!v.is_array()) r.fail("scene.lights", "expected an array of lights, got " + shown(v));
         if (v.size() > static_cast<std::size_t>(kMaxLights))
             r.fail("scene.lights", "at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(v.size()));
         scene.lights.clear();
         for (std::size_t i = 0; i < v.size(); ++i)
-            scene.lights.push_back(read_light(r, v[i], "scene.lights[" + std::to_string(i) + "]",
-                                              "/scene/lights/" + std::to_string(i)));
+            r.recover([&] {
+                scene.lights.push_back(read_light(r, v[i], "scene.lights[" + std::to_string(i) + "]",
+                                                  "/scene/lights/" + std::to_string(i)));
+            });
     });
-    optional_field(j, "camera", [&](const Json& c) {
+    r.optional_field(j, "camera", [&](const Json& c) {
         r.expect_object(c, "scene.camera", "/scene/camera", {"eye", "target", "up", "fov_y"});
         Camera& cam = scene.camera;
-        optional_field(c, "eye", [&](const Json& v) { cam.eye = r.finite_vec3(v, "scene.camera.eye"); });
-        optional_field(c, "target", [&](const Json& v) { cam.target = r.finite_vec3(v, "scene.camera.target"); });
-        optional_field(c, "up", [&](const Json& v) {
+        r.optional_field(c, "eye", [&](const Json& v) { cam.eye = r.finite_vec3(v, "scene.camera.eye"); });
+        r.optional_field(c, "target", [&](const Json& v) { cam.target = r.finite_vec3(v, "scene.camera.target"); });
+        r.optional_field(c, "up", [&](const Json& v) {
             cam.up = r.finite_vec3(v, "scene.camera.up");
             if (cam.up == glm::dvec3(0.0)) r.fail("scene.camera.up", "must not be [0, 0, 0]");
         });
-        optional_field(c, "fov_y", [&](const Json& v) {
+        r.optional_field(c, "fov_y", [&](const Json& v) {
             cam.fov_y = r.number(v, "scene.camera.fov_y", 0, 179.9, true, "in (0, 179.9] degrees");
         });
         if (cam.eye == cam.target) r.fail("scene.camera.target", "must differ from scene.camera.eye");
     });
-    optional_field(j, "mesh", [&](const Json& m) {
+    r.optional_field(j, "mesh", [&](const Json& m) {
         r.expect_object(m, "scene.mesh", "/scene/mesh", {"shape", "path", "stacks", "slices"});
         MeshSpec& mesh = scene.mesh;
-        optional_field(m, "shape", [&](const Json& v) { mesh.shape = r.enumeration<MeshShape>(v, "scene.mesh.shape"); });
+        r.optional_field(m, "shape", [&](const Json& v) { mesh.shape = r.enumeration<MeshShape>(v, "scene.mesh.shape"); });
         // The fewest subdivisions that still make the shape (docs/preset.schema.json says the same);
         // shapes of a fixed layout (cube, t-junction, quad-pair) ignore them.
         const int min_stacks = mesh.shape == MeshShape::sphere ? 2 : mesh.shape == MeshShape::torus ? 3 : 1;
         const int min_slices = mesh.shape == MeshShape::sphere || mesh.shape == MeshShape::torus ? 3 : 1;
-        optional_field(m, "stacks", [&](const Json& v) { mesh.stacks = r.integer(v, "scene.mesh.stacks", min_stacks, kMaxTessellation); });
-        optional_field(m, "slices", [&](const Json& v) { mesh.slices = r.integer(v, "scene.mesh.slices", min_slices, kMaxTessellation); });
-        optional_field(m, "path", [&](const Json& v) { mesh.path = r.string(v, "scene.mesh.path"); });
+        r.optional_field(m, "stacks", [&](const Json& v) { mesh.stacks = r.integer(v, "scene.mesh.stacks", min_stacks, kMaxTessellation); });
+        r.optional_field(m, "slices", [&](const Json& v) { mesh.slices = r.integer(v, "scene.mesh.slices", min_slices, kMaxTessellation); });
+        r.optional_field(m, "path", [&](const Json& v) { mesh.path = r.string(v, "scene.mesh.path"); });
         if (mesh.shape == MeshShape::file && mesh.path.empty())
             r.fail("scene.mesh.path", "required when the shape is \"file\" (a .gltf or .glb file)");
     });
-    optional_field(j, "render", [&](const Json& s) {
+    r.optional_field(j, "render", [&](const Json& s) {
         r.expect_object(s, "scene.render", "/scene/render",
                         {"width", "height", "background", "shading", "specular_model", "viewer", "overflow",
                          "perspective_correct"});
         RenderSettings& rs = scene.render;
-        optional_field(s, "width", [&](const Json& v) { rs.width = r.integer(v, "scene.render.width", 1, kMaxImageSide); });
-        optional_field(s, "height", [&](const Json& v) { rs.height = r.integer(v, "scene.render.height", 1, kMaxImageSide); });
-        optional_field(s, "background", [&](const Json& v) { rs.background = r.vec3(v, "scene.render.background", 0, 1, "in [0,1]"); });
-        optional_field(s, "shading", [&](const Json& v) { rs.shading = r.enumeration<Shading>(v, "scene.render.shading"); });
-        optional_field(s, "specular_model", [&](const Json& v) {
+        r.optional_field(s, "width", [&](const Json& v) { rs.width = r.integer(v, "scene.render.width", 1, kMaxImageSide); });
+        r.optional_field(s, "height", [&](const Json& v) { rs.height = r.integer(v, "scene.render.height", 1, kMaxImageSide); });
+        r.optional_field(s, "background", [&](const Json& v) { rs.background = r.vec3(v, "scene.render.background", 0, 1, "in [0,1]"); });
+        r.optional_field(s, "shading", [&](const Json& v) { rs.shading = r.enumeration<Shading>(v, "scene.render.shading"); });
+        r.optional_field(s, "specular_model", [&](const Json& v) {
             rs.specular_model = r.enumeration<SpecularModel>(v, "scene.render.specular_model");
         });
-        optional_field(s, "viewer", [&](const Json& v) { rs.viewer = r.enumeration<Viewer>(v, "scene.render.viewer"); });
-        optional_field(s, "overflow", [&](const Json& v) { rs.overflow = r.enumeration<Overflow>(v, "scene.render.overflow"); });
-        optional_field(s, "perspective_correct", [&](const Json& v) {
+        r.optional_field(s, "viewer", [&](const Json& v) { rs.viewer = r.enumeration<Viewer>(v, "scene.render.viewer"); });
+        r.optional_field(s, "overflow", [&](const Json& v) { rs.overflow = r.enumeration<Overflow>(v, "scene.render.overflow"); });
+        r.optional_field(s, "perspective_correct", [&](const Json& v) {
             rs.perspective_correct = r.boolean(v, "scene.render.perspective_correct");
         });
     });
@@ -329,10 +347,11 @@ Json parse_document(std::string_view text, const std::string& source) {
 }
 
 // Reads a preset from its document; every problem names its field.
-Preset read_document(const Json& root, const std::string& source, std::vector<std::string>* warnings) {
+Preset read_document(const Json& root, const std::string& source, std::vector<std::string>* warnings,
+                     std::vector<PresetError>* problems = nullptr) {
     Preset preset;
     std::vector<std::string> local_warnings;
-    Reader r(source, &local_warnings, preset);
+    Reader r(source, &local_warnings, preset, problems);
     r.expect_object(root, "", "", {"shadelab", "name", "description", "material", "scene"});
     auto version = root.find("shadelab");
     if (version == root.end()) r.fail("shadelab", "required field missing (the format version, 1)");
@@ -342,10 +361,10 @@ Preset read_document(const Json& root, const std::string& source, std::vector<st
     if (version->get<double>() > kPresetFormatVersion)
         r.fail("shadelab", "format version " + shown(*version) + " is newer than this Shadelab reads (" +
                                std::to_string(kPresetFormatVersion) + "); update Shadelab to open it");
-    optional_field(root, "name", [&](const Json& v) { preset.name = r.string(v, "name"); });
-    optional_field(root, "description", [&](const Json& v) { preset.description = r.string(v, "description"); });
-    optional_field(root, "material", [&](const Json& v) { preset.material = read_material(r, v); });
-    optional_field(root, "scene", [&](const Json& v) { preset.scene = read_scene(r, v); });
+    r.optional_field(root, "name", [&](const Json& v) { preset.name = r.string(v, "name"); });
+    r.optional_field(root, "description", [&](const Json& v) { preset.description = r.string(v, "description"); });
+    r.optional_field(root, "material", [&](const Json& v) { preset.material = read_material(r, v); });
+    r.optional_field(root, "scene", [&](const Json& v) { preset.scene = read_scene(r, v); });
     if (warnings) warnings->insert(warnings->end(), local_warnings.begin(), local_warnings.end());
     return preset;
 }
@@ -354,6 +373,17 @@ Preset read_document(const Json& root, const std::string& source, std::vector<st
 
 Preset parse_preset(std::string_view text, const std::string& source, std::vector<std::string>* warnings) {
     return read_document(parse_document(text, source), source, warnings);
+}
+
+std::vector<PresetError> preset_problems(std::string_view text, const std::string& source,
+                                         std::vector<std::string>* warnings) {
+    std::vector<PresetError> problems;
+    try {
+        read_document(parse_document(text, source), source, warnings, &problems);
+    } catch (const PresetError& e) {  // the text is no JSON, or no preset of this format at all
+        problems.push_back(e);
+    }
+    return problems;
 }
 
 std::string read_preset_text(const std::filesystem::path& path) {

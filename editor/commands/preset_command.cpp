@@ -96,14 +96,17 @@ int run_validate(const PresetOptions& o) {
     int bad = 0;
     for (const std::string& file : o.files) {
         std::vector<std::string> warnings;
+        std::vector<PresetError> problems;
         try {
-            load_preset(file, &warnings);
-            print_warnings(warnings);
-            std::cout << file << ": ok\n";
-        } catch (const PresetError& e) {
-            std::cerr << e.what() << "\n";  // "<file>: <field path>: <reason>"
-            ++bad;
+            problems = preset_problems(read_preset_text(file), file, &warnings);
+        } catch (const PresetError& e) {  // missing or unreadable
+            problems.push_back(e);
         }
+        print_warnings(warnings);
+        // A line per problem: "<file>: <field path>: <reason>".
+        for (const PresetError& e : problems) std::cerr << e.what() << "\n";
+        if (problems.empty()) std::cout << file << ": ok\n";
+        else ++bad;
     }
     if (bad > 0) std::cerr << bad << " of " << o.files.size() << " files are not valid presets\n";
     return bad > 0 ? kExitBadInput : kExitOk;

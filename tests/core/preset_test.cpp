@@ -30,6 +30,28 @@ TEST(Preset, ReadsTheDocumentedExample) {
     EXPECT_EQ(p.scene->camera.eye, glm::dvec3(0, 0, 4));  // default
 }
 
+TEST(Preset, ProblemsListsEveryBadFieldInOrderAndNothingForAGoodFile) {
+    EXPECT_TRUE(preset_problems(R"({"shadelab": 1, "material": {"shininess": 3}})", "g.json").empty());
+    const std::vector<PresetError> problems = preset_problems(
+        R"({"shadelab": 1, "material": {"kd": [0, "x", 0], "ks": [0, 0]}, "scene": {"camera": {"fov_y": 180}}})", "b.json");
+    ASSERT_EQ(problems.size(), 3u);
+    EXPECT_EQ(problems[0].field(), "material.kd[1]");
+    EXPECT_EQ(problems[1].field(), "material.ks");
+    EXPECT_EQ(problems[2].field(), "scene.camera.fov_y");
+    EXPECT_EQ(problems[0].source(), "b.json");
+    // parse_preset throws exactly the first of them.
+    try {
+        parse_preset(R"({"shadelab": 1, "material": {"kd": [0, "x", 0], "ks": [0, 0]}})", "b.json");
+        FAIL();
+    } catch (const PresetError& e) {
+        EXPECT_EQ(std::string(e.what()), problems[0].what());
+    }
+    // No JSON, or no version: that one problem.
+    EXPECT_EQ(preset_problems("{", "s.json").size(), 1u);
+    ASSERT_EQ(preset_problems(R"({"material": {"kd": 5}})", "v.json").size(), 1u);
+    EXPECT_EQ(preset_problems(R"({"material": {"kd": 5}})", "v.json")[0].field(), "shadelab");
+}
+
 TEST(Preset, MaterialOnlyHasNoScene) {
     const Preset p = parse_preset(R"({"shadelab": 1, "material": {"shininess": 3}})", "m.json");
     EXPECT_TRUE(p.material);
