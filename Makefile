@@ -1,6 +1,7 @@
 # Shadelab: every set-up step on a fresh Debian 12 machine lives here.
 #   make run    install what is missing, build, open the editor
-#   make test   install what is missing, build release and ASan+UBSan, run every test
+#   make test   install what is missing, build release, ASan+UBSan and TSan, run every
+#               test in each, then each libFuzzer target for 20 s
 SHELL := /bin/bash
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
@@ -15,7 +16,7 @@ TEST_PACKAGES := xvfb xauth xdotool imagemagick clang libclang-rt-14-dev
 # Debian's only where the machine has no node of its own.
 NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
 
-.PHONY: all deps test-deps build run test test-release test-asan test-tsan test-fuzz tsan fuzz debug bench clean
+.PHONY: all deps test-deps test-packages build run test test-release test-asan test-tsan test-fuzz tsan fuzz debug bench clean
 
 # ThreadSanitizer covers the code that runs on worker threads.
 TSAN_TARGETS := core_tests
@@ -45,17 +46,21 @@ endef
 deps:
 	$(call apt_install,$(PACKAGES))
 
-# npm projects of the test suite, each with its lock file committed; `npm ci`
-# installs exactly the locked versions, again only when the lock file changed.
-NPM_PROJECTS := tests/gltf
+# npm projects of the test suite, the independent checkers: Ajv for
+# docs/preset.schema.json and the Khronos glTF validator. Each has its lock file
+# committed; `npm ci` installs exactly the locked versions, again only when the
+# lock file changes (the stamp is npm's own node_modules/.package-lock.json).
+NPM_PROJECTS := tests/schema tests/gltf
+NPM_STAMPS := $(NPM_PROJECTS:%=%/node_modules/.package-lock.json)
 
-test-deps: deps
+test-deps: deps test-packages $(NPM_STAMPS)
+
+test-packages: deps
 	$(call apt_install,$(TEST_PACKAGES) $(NODE_PACKAGES))
-	@for d in $(NPM_PROJECTS); do \
-	  if [ ! -d "$$d/node_modules" ] || [ "$$d/package-lock.json" -nt "$$d/node_modules" ]; then \
-	    echo "npm ci in $$d"; (cd "$$d" && npm ci --no-audit --no-fund --loglevel=error) && touch "$$d/node_modules" || exit 1; \
-	  fi; \
-	done
+
+%/node_modules/.package-lock.json: %/package.json %/package-lock.json | test-packages
+	cd $* && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
 
 build/%/build.ninja: CMakeLists.txt CMakePresets.json
 	cmake --preset $* > /dev/null
@@ -73,21 +78,11 @@ test: test-deps
 	$(MAKE) --no-print-directory test-tsan
 	$(MAKE) --no-print-directory test-fuzz FUZZ_SECONDS=20
 
-# Ajv, the independent JSON Schema validator of docs/preset.schema.json, from the
-# committed lock file; npm ci runs again only when the lock file changes.
-SCHEMA_NODE_MODULES := tests/schema/node_modules/.package-lock.json
-$(SCHEMA_NODE_MODULES): tests/schema/package.json tests/schema/package-lock.json
-	cd tests/schema && npm ci --no-audit --no-fund --loglevel=error
-	touch $@
-
-test-release: $(SCHEMA_NODE_MODULES) build/release/build.ninja
+test-release: $(NPM_STAMPS) build/release/build.ninja
 	cmake --build --preset release -j $(JOBS)
 	ctest --preset release -j $(JOBS)
 
-# ASan (gcc 12 and clang 14 alike) also segfaults at start-up in about one run
-# of four when the kernel randomises 32 bits (vm.mmap_rnd_bits = 32): its
-# tests run with address randomisation off too.
-test-asan: $(SCHEMA_NODE_MODULES) build/asan/build.ninja
+test-asan: $(NPM_STAMPS) build/asan/build.ninja
 	cmake --build --preset asan -j $(JOBS)
 	$(NO_ASLR) ctest --preset asan -j $(JOBS)
 
