@@ -21,10 +21,11 @@ NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
 # ThreadSanitizer covers the code that runs on worker threads.
 TSAN_TARGETS := core_tests
 TSAN_TESTS := ThreadPool|Renderer|Properties
-# g++ 12's ThreadSanitizer cannot start when the kernel randomises more address bits
-# than it knows (vm.mmap_rnd_bits = 32: "unexpected memory mapping"). Building and
-# testing with address randomisation off, a personality every child process
-# inherits, lets it run on any kernel.
+# The sanitizers of g++ 12 and clang 14 predate kernels that randomise 32 address
+# bits (vm.mmap_rnd_bits = 32): TSan stops with "unexpected memory mapping", ASan
+# loops on "DEADLYSIGNAL". The sanitized builds (whose test discovery runs the
+# binaries) and their tests run with address randomisation off, a personality
+# every child process inherits, so they work on any kernel.
 NO_ASLR := $(shell setarch $$(uname -m) -R true 2>/dev/null && echo setarch $$(uname -m) -R)
 # Seconds each libFuzzer target runs: `make fuzz` (default 5 minutes), `make test` (20 s).
 FUZZ_SECONDS ?= 300
@@ -83,7 +84,7 @@ test-release: $(NPM_STAMPS) build/release/build.ninja
 	ctest --preset release -j $(JOBS)
 
 test-asan: $(NPM_STAMPS) build/asan/build.ninja
-	cmake --build --preset asan -j $(JOBS)
+	$(NO_ASLR) cmake --build --preset asan -j $(JOBS)
 	$(NO_ASLR) ctest --preset asan -j $(JOBS)
 
 test-tsan: build/tsan/build.ninja
@@ -91,7 +92,7 @@ test-tsan: build/tsan/build.ninja
 	$(NO_ASLR) ctest --preset tsan -j $(JOBS) -R '$(TSAN_TESTS)'
 
 test-fuzz: build/fuzz/build.ninja
-	cmake --build --preset fuzz -j $(JOBS)
+	$(NO_ASLR) cmake --build --preset fuzz -j $(JOBS)
 	SHADELAB_FUZZ_SECONDS=$(FUZZ_SECONDS) $(NO_ASLR) ctest --preset fuzz
 
 tsan: test-deps
