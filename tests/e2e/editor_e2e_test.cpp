@@ -212,11 +212,15 @@ TEST_F(EditorSessions, QuittingWithUnsavedChangesAsksFirstAndACleanDocumentQuits
 
 TEST_F(EditorSessions, AfterACrashTheNextStartRestoresTheAutosavedWork) {
     const KdAndPreview at = locate();
+    // Two X servers, one per session: the X server of the killed editor is not
+    // trusted to survive a client killed in the middle of drawing.
+    std::ostringstream crash;
+    crash << start_editor(preset) << "import -window root '" << dir.path("before.png") << "'\n"
+          << drag_right(at.x, at.y) << "sleep 3.5\n"  // the autosave follows 2 s after the last change
+          << "kill -9 $pid\nwait $pid || true\n";
+    ASSERT_EQ(run_in_xvfb(dir, crash.str()), 0) << read_file(dir.path("log"));
     std::ostringstream script;
-    script << start_editor(preset) << "import -window root '" << dir.path("before.png") << "'\n"
-           << drag_right(at.x, at.y) << "sleep 3.5\n"  // the autosave follows 2 s after the last change
-           << "kill -9 $pid\nwait $pid || true\n"
-           << start_editor(preset) << "xdotool mousemove 640 400\n" << press("Return") << "sleep 1.5\n"
+    script << start_editor(preset) << "xdotool mousemove 640 400\n" << press("Return") << "sleep 1.5\n"
            << "xdotool mousemove 5 790\nsleep 1\n"
            << "import -window root '" << dir.path("restored.png") << "'\n"
            << "xdotool search --name Shadelab getwindowname > '" << dir.path("title.txt") << "'\n"
