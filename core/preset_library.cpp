@@ -213,10 +213,14 @@ std::optional<LibraryEntry> PresetLibrary::find(std::string_view name) const {
 }
 
 Preset PresetLibrary::load(std::string_view name, std::vector<std::string>* warnings) const {
+    return load_preset(resolve(name), warnings);
+}
+
+fs::path PresetLibrary::resolve(std::string_view name) const {
     check_name(name);
     std::error_code ec;
-    if (fs::is_regular_file(user_path(name), ec)) return load_preset(user_path(name), warnings);
-    if (auto shipped = shipped_path(name)) return load_preset(*shipped, warnings);
+    if (fs::is_regular_file(user_path(name), ec)) return user_path(name);
+    if (auto shipped = shipped_path(name)) return *shipped;
     throw LibraryError("no preset named " + quoted(name) + " in " + user_.string() + " or " + shipped_.string());
 }
 

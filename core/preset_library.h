@@ -80,8 +80,11 @@ public:
     // The entry `name` resolves to (the user's if there is one), or nullopt.
     std::optional<LibraryEntry> find(std::string_view name) const;
 
-    // Loads `name` (user first, then shipped). Throws LibraryError if there is
-    // no such preset, PresetError if its file is malformed.
+    // The file `name` is read from (user first, then shipped). Throws
+    // LibraryError if there is no such preset.
+    std::filesystem::path resolve(std::string_view name) const;
+    // Loads `name` from resolve(name). Throws LibraryError if there is no such
+    // preset, PresetError if its file is malformed.
     Preset load(std::string_view name, std::vector<std::string>* warnings = nullptr) const;
 
     // Writes `preset` as the user preset `name`, replacing one that exists

@@ -399,6 +399,12 @@ void Editor::draw_dialogs() {
     const auto cancel_pressed = [button] {
         return ImGui::Button("Cancel", ImVec2(button, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE);
     };
+    // Cancel in a question an action waits on (quit, open): the action is dropped too.
+    const auto cancel_question = [&] {
+        if (!cancel_pressed()) return;
+        after_unsaved_ = nullptr;
+        close();
+    };
     switch (dialog_) {
         case Dialog::none: break;
         case Dialog::save_as: {
@@ -425,10 +431,7 @@ void Editor::draw_dialogs() {
                     browser_.file_name = save_as_name_ + ".json";
                 }
                 ImGui::SameLine();
-                if (cancel_pressed()) {
-                    after_unsaved_ = nullptr;
-                    close();
-                }
+                cancel_question();
                 ImGui::EndPopup();
             }
             break;
@@ -480,10 +483,7 @@ void Editor::draw_dialogs() {
                     if (after_unsaved_) std::exchange(after_unsaved_, nullptr)();
                 }
                 ImGui::SameLine();
-                if (cancel_pressed()) {
-                    after_unsaved_ = nullptr;
-                    close();
-                }
+                cancel_question();
                 ImGui::EndPopup();
             }
             break;
@@ -661,8 +661,8 @@ void Editor::run_preset_action(const ui::PresetAction& action) {
             case Kind::refresh: break;
             case Kind::apply: {
                 std::vector<std::string> warnings;
-                const std::optional<LibraryEntry> entry = library_.find(action.name);
-                const Preset preset = found_from(library_.load(action.name, &warnings), entry ? entry->path : std::filesystem::path());
+                const std::filesystem::path file = library_.resolve(action.name);
+                const Preset preset = found_from(load_preset(file, &warnings), file);
                 for (const std::string& w : warnings) log_.error("warning: " + w);
                 Model& model = document_.model();
                 Material material = model.material;
