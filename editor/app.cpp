@@ -12,7 +12,10 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace shadelab::editor {
 
@@ -33,7 +36,15 @@ int run_editor(const AppOptions& options) {
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
 
-    Editor editor(options);  // reads the settings (the window size) and the autosave
+    std::optional<Editor> made;
+    try {
+        made.emplace(options);  // reads the settings (the window size) and the autosave
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "shadelab: %s\n", e.what());
+        glfwTerminate();
+        return 2;  // a bad argument, as the headless commands' kExitBadInput
+    }
+    Editor& editor = *made;
     const Settings& settings = editor.settings();
     const int width = options.window_width > 0 ? options.window_width : settings.window_width;
     const int height = options.window_height > 0 ? options.window_height : settings.window_height;
@@ -55,10 +66,21 @@ int run_editor(const AppOptions& options) {
     ImGui_ImplOpenGL3_Init(glsl_version);
     editor.attach(window);
 
+    // At most one frame per refresh of the screen. Where the driver honours the
+    // swap interval, glfwSwapBuffers already waits that long and this sleeps
+    // not at all; where it does not (Xvfb, llvmpipe) a drag would draw frames
+    // back to back, faster than a screen shows them, each one too early for
+    // the image its predecessor asked for.
+    GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+    const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+    const auto frame_period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(1.0 / (mode && mode->refreshRate > 0 ? mode->refreshRate : 60)));
+    auto frame_start = std::chrono::steady_clock::now() - frame_period;
     while (!editor.should_exit()) {
+        std::this_thread::sleep_until(frame_start + frame_period);
         // Sleep until something happens: input, a finished render, the autosave's time.
         editor.wait_for_events();
-        const auto frame_start = std::chrono::steady_clock::now();
+        frame_start = std::chrono::steady_clock::now();
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();

@@ -15,6 +15,7 @@ struct AppOptions {
     std::filesystem::path dump_preview;
     std::filesystem::path dump_layout;
     int window_width = 0, window_height = 0;  // --size WxH; 0: the saved size
+    std::filesystem::path frame_log;  // --frame-log FILE: a line per drawn frame (editor/frame_log.h)
 };
 
 // Runs the editor until the user quits. Returns the process exit code

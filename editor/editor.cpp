@@ -49,6 +49,7 @@ Preset relative_to(Preset preset, const std::filesystem::path& folder) {
 
 Editor::Editor(const AppOptions& options)
     : options_(options), config_dir_(config_directory()), autosave_(config_dir_), library_(PresetLibrary::from_environment()) {
+    if (!options_.frame_log.empty()) frame_log_.emplace(options_.frame_log);  // first: it may throw
     std::vector<std::string> problems;
     settings_ = load_settings(config_dir_ / "settings.ini", &problems);
     for (const std::string& p : problems) log_.error(p);
@@ -131,6 +132,7 @@ void Editor::wait_for_events() {
 // The frame
 
 void Editor::draw() {
+    const auto frame_start = std::chrono::steady_clock::now();
     receive_render();  // before the preview is laid out, so this frame shows the newest image
     receive_thumbnails();
     layout_.clear();
@@ -165,6 +167,7 @@ void Editor::draw() {
         glfwSetWindowTitle(window_, title.c_str());
         window_title_ = std::move(title);
     }
+    log_frame(frame_start);
     ++frames_drawn_;
 }
 
@@ -805,6 +808,28 @@ void Editor::receive_render() {
     shown_ = std::move(result);
     probed_pixel_.reset();  // the inspector follows the new image
     frames_owed_ = std::max(frames_owed_, 1);
+}
+
+void Editor::log_frame(std::chrono::steady_clock::time_point frame_start) {
+    if (!frame_log_) return;
+    FrameRecord r;
+    r.frame = frames_drawn_;
+    r.time_ms = std::chrono::duration<double, std::milli>(frame_start - start_).count();
+    r.submitted = worker_ ? worker_->submit_count() : 0;
+    r.interactive = last_request_ && last_request_->interactive;
+    r.shown = shown_serial_;
+    if (shown_) {
+        r.coarse = shown_->coarse;
+        r.width = shown_->width;
+        r.height = shown_->height;
+        r.render_ms = shown_->milliseconds;
+    }
+    try {
+        frame_log_->write(r);
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+        frame_log_.reset();  // the session goes on without it
+    }
 }
 
 const Mesh* Editor::mesh_for(const MeshSpec& spec) {

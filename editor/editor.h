@@ -9,6 +9,7 @@
 #include "editor/app.h"
 #include "editor/autosave.h"
 #include "editor/document.h"
+#include "editor/frame_log.h"
 #include "editor/log.h"
 #include "editor/preview_texture.h"
 #include "editor/render_worker.h"
@@ -35,6 +36,7 @@ namespace shadelab::editor {
 
 class Editor {
 public:
+    // Throws std::runtime_error when --frame-log's file cannot be written.
     explicit Editor(const AppOptions& options);
     ~Editor();
 
@@ -83,6 +85,7 @@ private:
 
     void submit_render();
     void receive_render();
+    void log_frame(std::chrono::steady_clock::time_point frame_start);
     void update_probe();
     void schedule_autosave();
     void autosave_if_due();
@@ -107,6 +110,7 @@ private:
     std::optional<RenderRequest> last_request_;  // the newest submitted
     std::optional<RenderResult> shown_;          // what the texture shows (pixels dropped)
     std::uint64_t shown_serial_ = 0;
+    std::optional<FrameLog> frame_log_;
 
     MeshSpec mesh_spec_;  // the UI's copy of the mesh (wireframe, inspector)
     std::optional<Mesh> mesh_;

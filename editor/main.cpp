@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
     app.add_option("--screenshot", editor.screenshot, "Editor: save the window to this PNG once the preview is rendered, then exit");
     app.add_option("--frames", editor.frames, "Editor: with --screenshot, draw at least N frames first")->check(CLI::Range(1, 100000));
     app.add_option("--size", size, "Editor: the window size, WIDTHxHEIGHT");
+    app.add_option("--frame-log", editor.frame_log, "Editor: write a line per drawn frame to FILE (the render serial submitted and shown)");
     // Test hooks (with --screenshot): the preview texture's pixels, the widgets' rectangles.
     app.add_option("--dump-preview", editor.dump_preview)->group("");
     app.add_option("--dump-layout", editor.dump_layout)->group("");

@@ -9,20 +9,54 @@
 
 namespace shadelab::editor {
 
+bool ResolutionRule::full_first(int w, int h, bool interactive, double now_ms) const {
+    if (full_pixels == 0) return false;  // no full image measured yet
+    // Render time grows at most in proportion to the pixels (the per-triangle
+    // work does not grow), and a smaller image takes no longer.
+    const double estimate = full_ms * std::max(1.0, double(w) * h / full_pixels);
+    if (estimate < budget_ms) return true;
+    // Over the budget: a drag tries again now and then (at once after the
+    // first image of a size), unless it is far over.
+    return interactive && estimate < kSlowFactor * budget_ms && (first_of_size || now_ms - full_at_ms >= kRetryMs);
+}
+
+void ResolutionRule::learn(int w, int h, double render_ms, double now_ms) {
+    first_of_size = double(w) * h != full_pixels;
+    full_pixels = double(w) * h;
+    full_ms = render_ms;
+    full_at_ms = now_ms;
+}
+
 namespace {
 
-// The overflow factor: 1 for clamp; for normalise, 1 / the largest channel value.
-float display_scale(const Image& radiance, Overflow overflow) {
-    if (overflow == Overflow::clamp) return 1.0f;
+double now_ms() { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// Writes columns [x0, x1) of `radiance`'s display bytes into `rgb` (3 per
+// pixel, rows of radiance.width): the bytes to_display_bytes(apply_overflow(
+// radiance, overflow)) gives, the same operations in the same order, without
+// the two whole-image copies (they took as long as a 512^2 render). Returns
+// the overflow factor: 1 for clamp; for normalise, 1 / the largest channel value.
+float write_display_bytes(const Image& radiance, Overflow overflow, int x0, int x1, std::vector<std::uint8_t>& rgb) {
     float largest = 0.0f;
-    for (const glm::vec3& p : radiance.pixels) largest = std::max({largest, p.x, p.y, p.z});
-    return largest > 0.0f ? 1.0f / largest : 1.0f;
+    if (overflow == Overflow::normalize)
+        for (const glm::vec3& p : radiance.pixels) largest = std::max({largest, p.x, p.y, p.z});
+    const bool scaled = largest > 0.0f;
+    for (int y = 0; y < radiance.height; ++y)
+        for (int x = x0; x < x1; ++x) {
+            const std::size_t i = std::size_t(y) * radiance.width + x;
+            const glm::vec3 p = scaled ? radiance.pixels[i] / largest : radiance.pixels[i];
+            for (int c = 0; c < 3; ++c) rgb[3 * i + c] = to_display_byte(p[c]);  // it clamps to [0,1] as apply_overflow does
+        }
+    return scaled ? 1.0f / largest : 1.0f;
 }
 
 }  // namespace
 
-RenderWorker::RenderWorker(std::function<void()> on_result, unsigned threads)
-    : on_result_(std::move(on_result)), threads_(threads), thread_([this] { run(); }) {}
+RenderWorker::RenderWorker(std::function<void()> on_result, unsigned threads, double frame_budget_ms)
+    : on_result_(std::move(on_result)), threads_(threads) {
+    rule_.budget_ms = frame_budget_ms;
+    thread_ = std::thread([this] { run(); });
+}
 
 RenderWorker::~RenderWorker() {
     {
@@ -68,7 +102,10 @@ void RenderWorker::wait_idle() {
 
 void RenderWorker::run() {
     ThreadPool pool(threads_);
-    Renderer renderer(&pool);
+    // One renderer per resolution: each keeps its buffers at its own size.
+    // (One renderer alternating between 128^2 and 512^2 rebuilt them at each
+    // switch, which made a 512^2 image take twice as long.)
+    Renderer coarse_renderer(&pool), full_renderer(&pool);
     std::unique_lock lock(mutex_);
     for (;;) {
         wake_.wait(lock, [this] { return stopping_ || pending_; });
@@ -78,19 +115,24 @@ void RenderWorker::run() {
         const std::uint64_t serial = submitted_;
         lock.unlock();
 
-        // Coarse first; the full image follows unless the user is still
-        // dragging or something newer is waiting.
-        RenderResult coarse = render(renderer, request, true, serial);
+        // The first image: full or coarse, as the rule says.
+        const RenderSettings& size = request.model.scene.render;
+        const bool full = rule_.full_first(size.width, size.height, request.interactive, now_ms());
+        RenderResult first = render(full ? full_renderer : coarse_renderer, request, !full, serial);
+        if (full && first.error.empty()) rule_.learn(size.width, size.height, first.milliseconds, now_ms());
         lock.lock();
-        const bool final = request.interactive || pending_.has_value() || !coarse.error.empty();
-        result_ = std::move(coarse);
+        // A coarse image is followed by the full one unless the user is still
+        // dragging or something newer is waiting.
+        const bool final = full || request.interactive || pending_.has_value() || !first.error.empty();
+        result_ = std::move(first);
         lock.unlock();
         if (on_result_) on_result_();
         if (!final) {
-            RenderResult full = render(renderer, request, false, serial);
+            RenderResult second = render(full_renderer, request, false, serial);
+            if (second.error.empty()) rule_.learn(size.width, size.height, second.milliseconds, now_ms());
             lock.lock();
             const bool superseded = pending_.has_value();  // newest wins: drop a stale image
-            if (!superseded) result_ = std::move(full);
+            if (!superseded) result_ = std::move(second);
             lock.unlock();
             if (on_result_ && !superseded) on_result_();
         }
@@ -131,14 +173,8 @@ RenderResult RenderWorker::render(Renderer& renderer, const RenderRequest& reque
             sized.render.width = width;
             sized.render.height = height;
             const Image& radiance = renderer.render(model.material, sized, *mesh_);
-            result.display_scale[side] = display_scale(radiance, sized.render.overflow);
-            const Image display = apply_overflow(radiance, sized.render.overflow);
-            const std::vector<std::uint8_t> bytes = to_display_bytes(display);
-            for (int y = 0; y < height; ++y) {
-                const int x0 = side == 0 ? 0 : split_x, x1 = side == 0 ? split_x : width;
-                const std::size_t row = std::size_t(y) * width;
-                std::copy(bytes.begin() + 3 * (row + x0), bytes.begin() + 3 * (row + x1), result.rgb.begin() + 3 * (row + x0));
-            }
+            const int x0 = side == 0 ? 0 : split_x, x1 = side == 0 ? split_x : width;
+            result.display_scale[side] = write_display_bytes(radiance, sized.render.overflow, x0, x1, result.rgb);
         }
         result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     } catch (const std::exception& e) {

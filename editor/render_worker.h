@@ -2,9 +2,27 @@
 //
 // submit() hands over the newest state and returns at once; the worker thread
 // renders the newest request it has (older ones that were never started are
-// dropped: newest wins), first at a quarter of the resolution, then, unless
-// the request is interactive (a slider is being dragged) or a newer one has
-// arrived, at full resolution. take() returns the newest finished image.
+// dropped: newest wins). take() returns the newest finished image.
+//
+// Full or coarse first (ResolutionRule below). A request goes straight to full
+// resolution when its full image is expected within the frame budget, 8 ms:
+// half of a 60 Hz frame, so that the image is ready for the next frame with
+// the other half left to the UI thread's own work (on the same two cores) and
+// to a render that takes twice as long as the last one on a busy machine. The
+// expected time is the last full image's, scaled up by the pixel count when
+// the request is larger (render time grows at most in proportion to pixels).
+// Otherwise, and before any full image was measured, a coarse image
+// (1/kCoarseFactor of the width and height) comes first, then the full one,
+// unless the request is interactive (a slider is being dragged: the next
+// request is already coming). One slow full image (the machine was busy for a
+// moment) is not the last word: a drag tries full resolution again every
+// kRetryMs, and at once when that image was the first of its size (which also
+// paid for the renderer's new buffers), unless it is expected to take over
+// kSlowFactor x the budget (a scene that is really slow is not made to stutter).
+//
+// A request's first image is always published (a drag always makes progress);
+// a full image that follows a coarse one is dropped when a newer request is
+// waiting (stale: the newer request's image comes next).
 #pragma once
 
 #include "core/mesh.h"
@@ -31,7 +49,7 @@ struct RenderRequest {
     // width) show `model`, the others show `compare`, with the same camera.
     std::optional<Model> compare;
     float split = 0.5f;
-    bool interactive = false;  // coarse only: the user is still dragging
+    bool interactive = false;  // the user is still dragging: no full image after a coarse one
 };
 
 struct RenderResult {
@@ -48,11 +66,34 @@ struct RenderResult {
     RenderRequest request;         // what was rendered
 };
 
+// Whether a request's first image is full or coarse: the rule above, over
+// what the worker has measured (plain data; times in milliseconds).
+struct ResolutionRule {
+    static constexpr double kFrameBudgetMs = 8.0;
+    static constexpr double kRetryMs = 250.0;
+    static constexpr double kSlowFactor = 4.0;  // over kSlowFactor x the budget: no retries
+    double budget_ms = kFrameBudgetMs;
+
+    // `now_ms`: a steady clock's time when the request is taken.
+    bool full_first(int width, int height, bool interactive, double now_ms) const;
+    // After each full image: its size, render time, and when it finished.
+    void learn(int width, int height, double render_ms, double now_ms);
+
+    double full_pixels = 0.0;  // of the last full image (0: none yet)
+    double full_ms = 0.0;      // its render time
+    double full_at_ms = 0.0;   // when it finished
+    bool first_of_size = false;  // the one before it had another size (or there was none)
+};
+
 class RenderWorker {
 public:
+    static constexpr int kCoarseFactor = 4;
+
     // `on_result` runs on the worker thread after each published image (the
     // editor wakes its event loop with it). `threads` sizes the render pool.
-    explicit RenderWorker(std::function<void()> on_result = {}, unsigned threads = 0);
+    // `frame_budget_ms` is the rule's budget (tests pass 0 or a huge one).
+    explicit RenderWorker(std::function<void()> on_result = {}, unsigned threads = 0,
+                          double frame_budget_ms = ResolutionRule::kFrameBudgetMs);
     ~RenderWorker();
     RenderWorker(const RenderWorker&) = delete;
     RenderWorker& operator=(const RenderWorker&) = delete;
@@ -68,8 +109,6 @@ public:
     // Blocks until not busy (tests and --screenshot only; the UI never calls it).
     void wait_idle();
 
-    static constexpr int kCoarseFactor = 4;
-
 private:
     void run();
     RenderResult render(Renderer& renderer, const RenderRequest& request, bool coarse, std::uint64_t serial);
@@ -84,6 +123,7 @@ private:
     bool stopping_ = false;
     MeshSpec mesh_spec_;  // the mesh below is built from it (worker thread only)
     std::optional<Mesh> mesh_;
+    ResolutionRule rule_;  // worker thread only
     std::thread thread_;
 };
 

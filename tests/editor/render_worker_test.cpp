@@ -1,4 +1,5 @@
-// The preview's worker: newest request wins, coarse then full, never blocking the caller.
+// The preview's worker: newest request wins, coarse then full or full at once
+// (the frame-budget rule of render_worker.h), never blocking the caller.
 #include "editor/render_worker.h"
 
 #include "core/renderer.h"
@@ -49,7 +50,7 @@ TEST(RenderWorker, ABurstOfHundredChangesEndsOnTheLastState) {
 }
 
 TEST(RenderWorker, SubmitAndTakeDoNotWaitForARender) {
-    RenderWorker worker;
+    RenderWorker worker({}, 0, 0.0);  // no budget: an interactive request is always coarse
     Model big = small_model();
     // Long enough to be certainly running while the loop below goes on: a
     // mesh of two million triangles at 2048 x 2048.
@@ -69,7 +70,7 @@ TEST(RenderWorker, SubmitAndTakeDoNotWaitForARender) {
     std::optional<RenderResult> last = worker.take();
     ASSERT_TRUE(last);
     EXPECT_TRUE(last->request.model == small);
-    EXPECT_TRUE(last->coarse) << "an interactive request stops at the coarse image";
+    EXPECT_TRUE(last->coarse) << "over the budget, an interactive request stops at the coarse image";
     EXPECT_EQ(last->width, 64 / RenderWorker::kCoarseFactor);
 }
 
@@ -88,6 +89,156 @@ TEST(RenderWorker, CoarseComesFirstThenFull) {
     ASSERT_EQ(coarse_flags.size(), 2u);
     EXPECT_TRUE(coarse_flags[0]);
     EXPECT_FALSE(coarse_flags[1]);
+}
+
+using Images = std::vector<std::pair<bool, int>>;  // (coarse, width) of each published image, in order
+
+// A worker whose every published image is taken at once, as the editor's loop does.
+struct Published {
+    explicit Published(double frame_budget_ms)
+        : worker([this] {
+              std::lock_guard lock(mutex);
+              if (auto r = worker.take()) images.emplace_back(r->coarse, r->width);
+          },
+                 0, frame_budget_ms) {}
+    // Submits `request`, waits until its last image is out, and returns the images it published.
+    Images run(const RenderRequest& request) {
+        {
+            std::lock_guard lock(mutex);
+            images.clear();
+        }
+        worker.submit(request);
+        worker.wait_idle();
+        std::lock_guard lock(mutex);
+        return images;
+    }
+
+    std::mutex mutex;
+    Images images;
+    RenderWorker worker;  // last: it is built after, and joined before, what its callback uses
+};
+
+constexpr bool kCoarse = true, kFull = false;
+
+// A budget no render can miss stands for a fast renderer, a budget of 0 for a slow one.
+constexpr double kFast = 1e9, kSlow = 0.0;
+
+TEST(RenderWorker, WithinTheBudgetADragShowsFullImagesOnly) {
+    Published published(kFast);
+    Model m = small_model();
+    // The first image of a size: nothing is known yet, so coarse first.
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
+    for (int i = 0; i < 3; ++i) {
+        m.material.kd.g = 0.2 * i;
+        EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kFull, 64}})) << "drag step " << i;
+    }
+    // The release: straight to the full image, no coarse one in between.
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kFull, 64}}));
+}
+
+TEST(RenderWorker, OverTheBudgetADragShowsCoarseImagesAndTheReleaseTheFullOne) {
+    Published published(kSlow);
+    Model m = small_model();
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
+    m.material.kd.g = 0.5;
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kCoarse, 16}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
+}
+
+TEST(RenderWorker, AnotherSizeIsJudgedFromTheLastFullImage) {
+    Published published(kFast);
+    Model m = small_model();
+    (void)published.run({m, std::nullopt, 0.5f, false});
+    m.scene.render.width = 80;
+    m.scene.render.height = 60;
+    // A drag on the resolution: full at once, from the 64 x 48 image's time.
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kFull, 80}}));
+}
+
+// The rule itself, with made-up render times (milliseconds) and clock.
+constexpr int k512 = 512;
+
+TEST(ResolutionRule, NothingMeasuredYetMeansCoarseFirst) {
+    const ResolutionRule rule;
+    EXPECT_FALSE(rule.full_first(k512, k512, true, 0.0));
+    EXPECT_FALSE(rule.full_first(k512, k512, false, 0.0));
+}
+
+TEST(ResolutionRule, UnderTheBudgetEveryRequestGoesFull) {
+    ResolutionRule rule;
+    rule.learn(k512, k512, 2.0, 1000.0);
+    EXPECT_TRUE(rule.full_first(k512, k512, true, 1016.0));
+    EXPECT_TRUE(rule.full_first(k512, k512, false, 1016.0));
+    rule.learn(k512, k512, 7.9, 1016.0);
+    EXPECT_TRUE(rule.full_first(k512, k512, true, 1032.0));
+}
+
+TEST(ResolutionRule, OverTheBudgetADragTriesFullAgainAfterAQuarterSecond) {
+    ResolutionRule rule;
+    rule.learn(k512, k512, 3.0, 900.0);
+    rule.learn(k512, k512, 12.0, 1000.0);  // a busy moment
+    EXPECT_FALSE(rule.full_first(k512, k512, true, 1016.0));
+    EXPECT_FALSE(rule.full_first(k512, k512, true, 1000.0 + ResolutionRule::kRetryMs - 1.0));
+    EXPECT_TRUE(rule.full_first(k512, k512, true, 1000.0 + ResolutionRule::kRetryMs));
+    // Not a drag: the coarse image comes first, then the full one anyway.
+    EXPECT_FALSE(rule.full_first(k512, k512, false, 2000.0));
+    rule.learn(k512, k512, 3.0, 1260.0);  // the retry was fast: full again
+    EXPECT_TRUE(rule.full_first(k512, k512, true, 1276.0));
+}
+
+TEST(ResolutionRule, AFirstImageOfASizeOverTheBudgetIsRetriedAtOnce) {
+    ResolutionRule rule;
+    rule.learn(k512, k512, 20.0, 1000.0);  // the first image: new buffers, a cold cache
+    EXPECT_TRUE(rule.full_first(k512, k512, true, 1016.0));
+    EXPECT_FALSE(rule.full_first(k512, k512, false, 1016.0)) << "not a drag: coarse, then full";
+    rule.learn(k512, k512, 20.0, 1032.0);  // as slow the second time: now it waits
+    EXPECT_FALSE(rule.full_first(k512, k512, true, 1048.0));
+}
+
+TEST(ResolutionRule, AReallySlowSceneIsNotRetried) {
+    ResolutionRule rule;
+    rule.learn(k512, k512, ResolutionRule::kSlowFactor * ResolutionRule::kFrameBudgetMs, 1000.0);
+    EXPECT_FALSE(rule.full_first(k512, k512, true, 1000.0 + 10 * ResolutionRule::kRetryMs));
+}
+
+TEST(ResolutionRule, ALargerImageIsExpectedToTakeLongerInProportionToItsPixels) {
+    ResolutionRule rule;
+    rule.learn(k512, k512, 3.0, 984.0);
+    rule.learn(k512, k512, 3.0, 1000.0);
+    EXPECT_TRUE(rule.full_first(2 * k512, k512, true, 1016.0));       // 6 ms expected
+    EXPECT_FALSE(rule.full_first(2 * k512, 2 * k512, true, 1016.0));  // 12 ms
+    EXPECT_TRUE(rule.full_first(k512 / 4, k512 / 4, true, 1016.0));   // smaller: no longer
+}
+
+TEST(RenderWorker, ADragImageWithinTheBudgetHasTheReferencePixels) {
+    RenderWorker worker({}, 0, kFast);
+    Model m = small_model();
+    worker.submit({m, std::nullopt, 0.5f, false});
+    worker.wait_idle();
+    m.material.ks = {0.9, 0.2, 0.1};
+    worker.submit({m, std::nullopt, 0.5f, true});
+    worker.wait_idle();
+    const std::optional<RenderResult> r = worker.take();
+    ASSERT_TRUE(r);
+    EXPECT_FALSE(r->coarse);
+    EXPECT_EQ(r->serial, 2u);
+    EXPECT_EQ(r->rgb, reference_bytes(m));
+}
+
+TEST(RenderWorker, ClampedAndNormalisedImagesHaveTheBytesOfShadelabRender) {
+    for (const Overflow overflow : {Overflow::clamp, Overflow::normalize}) {
+        RenderWorker worker;
+        Model m = small_model();
+        for (Light& light : m.scene.lights) light.intensity = 3.0;  // radiance well over 1
+        m.scene.render.overflow = overflow;
+        worker.submit({m, std::nullopt, 0.5f, false});
+        worker.wait_idle();
+        const std::optional<RenderResult> r = worker.take();
+        ASSERT_TRUE(r);
+        EXPECT_EQ(r->rgb, reference_bytes(m)) << int(overflow);
+        if (overflow == Overflow::normalize) EXPECT_LT(r->display_scale[0], 1.0f);
+        else EXPECT_EQ(r->display_scale[0], 1.0f);
+    }
 }
 
 TEST(RenderWorker, CompareSplitsTheImage) {
