@@ -9,22 +9,28 @@
 
 namespace shadelab::editor {
 
-bool ResolutionRule::full_first(int w, int h, bool interactive, double now_ms) const {
-    if (full_pixels == 0) return false;  // no full image measured yet
+double ResolutionRule::estimate_ms(int w, int h) const {
     // Render time grows at most in proportion to the pixels (the per-triangle
     // work does not grow), and a smaller image takes no longer.
-    const double estimate = full_ms * std::max(1.0, double(w) * h / full_pixels);
+    const auto scaled = [&](const Full& f) { return f.ms * std::max(1.0, double(w) * h / f.pixels); };
+    return before.pixels > 0.0 ? std::min(scaled(last), scaled(before)) : scaled(last);
+}
+
+bool ResolutionRule::full_first(int w, int h, bool interactive, double now_ms) const {
+    if (last.pixels == 0.0) return false;  // no full image measured yet
+    const double estimate = estimate_ms(w, h);
     if (estimate < budget_ms) return true;
-    // Over the budget: a drag tries again now and then (at once after the
-    // first image of a size), unless it is far over.
-    return interactive && estimate < kSlowFactor * budget_ms && (first_of_size || now_ms - full_at_ms >= kRetryMs);
+    // Over the budget: a drag tries again at once after the first image of a
+    // size (a cold start), and now and then unless it is far over.
+    const bool first_of_size = before.pixels != last.pixels;
+    const bool retry = estimate < kSlowFactor * budget_ms && now_ms - last_at_ms >= kRetryMs;
+    return interactive && (first_of_size || retry);
 }
 
 void ResolutionRule::learn(int w, int h, double render_ms, double now_ms) {
-    first_of_size = double(w) * h != full_pixels;
-    full_pixels = double(w) * h;
-    full_ms = render_ms;
-    full_at_ms = now_ms;
+    before = last;
+    last = {double(w) * h, render_ms};
+    last_at_ms = now_ms;
 }
 
 namespace {

@@ -10,15 +10,16 @@
 // the other half left to the UI thread's own work (on the same two cores) and
 // to a render that takes twice as long as the last one on a busy machine. The
 // expected time is the last full image's, scaled up by the pixel count when
-// the request is larger (render time grows at most in proportion to pixels).
+// the request is larger (render time grows at most in proportion to pixels),
+// or the one before it if that is less (one busy moment does not count).
 // Otherwise, and before any full image was measured, a coarse image
 // (1/kCoarseFactor of the width and height) comes first, then the full one,
 // unless the request is interactive (a slider is being dragged: the next
-// request is already coming). One slow full image (the machine was busy for a
-// moment) is not the last word: a drag tries full resolution again every
-// kRetryMs, and at once when that image was the first of its size (which also
-// paid for the renderer's new buffers), unless it is expected to take over
-// kSlowFactor x the budget (a scene that is really slow is not made to stutter).
+// request is already coming). Slow full images are not the last word: a drag
+// tries full resolution again at once after the first image of a size (which
+// also paid for the renderer's new buffers), and every kRetryMs unless it is
+// expected to take over kSlowFactor x the budget (a scene that is really slow
+// is not made to stutter).
 //
 // A request's first image is always published (a drag always makes progress);
 // a full image that follows a coarse one is dropped when a newer request is
@@ -78,11 +79,15 @@ struct ResolutionRule {
     bool full_first(int width, int height, bool interactive, double now_ms) const;
     // After each full image: its size, render time, and when it finished.
     void learn(int width, int height, double render_ms, double now_ms);
+    // What a full image of this size is expected to take.
+    double estimate_ms(int width, int height) const;
 
-    double full_pixels = 0.0;  // of the last full image (0: none yet)
-    double full_ms = 0.0;      // its render time
-    double full_at_ms = 0.0;   // when it finished
-    bool first_of_size = false;  // the one before it had another size (or there was none)
+    struct Full {
+        double pixels = 0.0;  // 0: none yet
+        double ms = 0.0;      // its render time
+    };
+    Full last, before;        // the last two full images
+    double last_at_ms = 0.0;  // when the last one finished
 };
 
 class RenderWorker {

@@ -141,6 +141,9 @@ TEST(RenderWorker, OverTheBudgetADragShowsCoarseImagesAndTheReleaseTheFullOne) {
     Model m = small_model();
     EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
     m.material.kd.g = 0.5;
+    // The first full image of a size is tried once more (it paid for the buffers), then coarse.
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kFull, 64}}));
+    m.material.kd.g = 0.6;
     EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kCoarse, 16}}));
     EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
 }
@@ -173,10 +176,19 @@ TEST(ResolutionRule, UnderTheBudgetEveryRequestGoesFull) {
     EXPECT_TRUE(rule.full_first(k512, k512, true, 1032.0));
 }
 
+TEST(ResolutionRule, OneSlowFullImageAmongFastOnesDoesNotCount) {
+    ResolutionRule rule;
+    rule.learn(k512, k512, 3.0, 984.0);
+    rule.learn(k512, k512, 12.0, 1000.0);  // a busy moment
+    EXPECT_TRUE(rule.full_first(k512, k512, true, 1016.0));
+    EXPECT_DOUBLE_EQ(rule.estimate_ms(k512, k512), 3.0);
+}
+
 TEST(ResolutionRule, OverTheBudgetADragTriesFullAgainAfterAQuarterSecond) {
     ResolutionRule rule;
     rule.learn(k512, k512, 3.0, 900.0);
-    rule.learn(k512, k512, 12.0, 1000.0);  // a busy moment
+    rule.learn(k512, k512, 12.0, 984.0);
+    rule.learn(k512, k512, 10.0, 1000.0);  // busy for longer
     EXPECT_FALSE(rule.full_first(k512, k512, true, 1016.0));
     EXPECT_FALSE(rule.full_first(k512, k512, true, 1000.0 + ResolutionRule::kRetryMs - 1.0));
     EXPECT_TRUE(rule.full_first(k512, k512, true, 1000.0 + ResolutionRule::kRetryMs));
@@ -184,6 +196,7 @@ TEST(ResolutionRule, OverTheBudgetADragTriesFullAgainAfterAQuarterSecond) {
     EXPECT_FALSE(rule.full_first(k512, k512, false, 2000.0));
     rule.learn(k512, k512, 3.0, 1260.0);  // the retry was fast: full again
     EXPECT_TRUE(rule.full_first(k512, k512, true, 1276.0));
+    EXPECT_DOUBLE_EQ(rule.estimate_ms(k512, k512), 3.0);
 }
 
 TEST(ResolutionRule, AFirstImageOfASizeOverTheBudgetIsRetriedAtOnce) {
@@ -197,8 +210,11 @@ TEST(ResolutionRule, AFirstImageOfASizeOverTheBudgetIsRetriedAtOnce) {
 
 TEST(ResolutionRule, AReallySlowSceneIsNotRetried) {
     ResolutionRule rule;
-    rule.learn(k512, k512, ResolutionRule::kSlowFactor * ResolutionRule::kFrameBudgetMs, 1000.0);
-    EXPECT_FALSE(rule.full_first(k512, k512, true, 1000.0 + 10 * ResolutionRule::kRetryMs));
+    const double slow = ResolutionRule::kSlowFactor * ResolutionRule::kFrameBudgetMs;
+    rule.learn(k512, k512, 2 * slow, 1000.0);
+    EXPECT_TRUE(rule.full_first(k512, k512, true, 1016.0)) << "the first image of a size is tried again, once";
+    rule.learn(k512, k512, slow, 1100.0);
+    EXPECT_FALSE(rule.full_first(k512, k512, true, 1100.0 + 10 * ResolutionRule::kRetryMs));
 }
 
 TEST(ResolutionRule, ALargerImageIsExpectedToTakeLongerInProportionToItsPixels) {
