@@ -11,3 +11,6 @@ target_link_libraries(shadelab_bench PRIVATE shadelab_bench_scenes benchmark::be
 
 add_executable(shadelab_peak_memory peak_memory.cpp)
 target_link_libraries(shadelab_peak_memory PRIVATE shadelab_bench_scenes)
+
+add_executable(shadelab_profile_frame profile_frame.cpp)
+target_link_libraries(shadelab_profile_frame PRIVATE shadelab_bench_scenes)
