@@ -1,6 +1,7 @@
 // shadelab_peak_memory [SIZE]: renders the default sphere (Phong, 4 point lights)
 // at SIZE x SIZE (default 2048) and prints the process's peak resident memory
-// (getrusage ru_maxrss) after start-up, after the render, and after the overflow step.
+// (getrusage ru_maxrss) after start-up, after the render, and after the overflow step,
+// which clamps the image in place once it is moved out of the renderer, as `shadelab render` does.
 #include "bench/scenes.h"
 
 #include "core/renderer.h"
@@ -28,10 +29,12 @@ int main(int argc, char** argv) {
     const double start = peak_mib();
     ThreadPool pool;
     Renderer renderer(&pool);
-    const Image& radiance = renderer.render(frame.material, frame.scene, *frame.mesh);
+    renderer.render(frame.material, frame.scene, *frame.mesh);
     renderer.render(frame.material, frame.scene, *frame.mesh);  // a second frame allocates nothing more
     const double rendered = peak_mib();
-    const Image display = apply_overflow(radiance, Overflow::clamp);
+    // As `shadelab render` does: the image moved out of the renderer, clamped in place.
+    Image display = renderer.take_image();
+    apply_overflow_in_place(display, Overflow::clamp);
     const double overflowed = peak_mib();
     std::printf("{\"size\": %d, \"peak_mib_startup\": %.1f, \"peak_mib_render\": %.1f, \"peak_mib_render_and_clamp\": %.1f}\n",
                 size, start, rendered, overflowed);

@@ -95,22 +95,24 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
     spec.attribute("Software", "Shadelab");
     if (!floating) spec.attribute("oiio:ColorSpace", options.color_space);  // display values, shown as they are
 
-    // Floating-point formats get radiance as it is; integer formats get display
-    // values in [0,1], quantised here as round(max * I) so no library rounding rule applies.
-    std::vector<float> radiance;
+    // Floating-point formats get radiance as it is, straight from the image (its pixels
+    // are packed RGB floats: no copy); integer formats get display values in [0,1],
+    // quantised here as round(max * I) so no library rounding rule applies.
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "Image pixels are packed RGB floats");
     std::vector<std::uint8_t> bytes;
     std::vector<std::uint16_t> words;
-    const void* data = nullptr;
-    for (const glm::vec3& p : image.pixels)
-        for (int c = 0; c < 3; ++c) {
-            const float v = std::clamp(p[c], 0.0f, 1.0f);
-            if (type == OIIO::TypeDesc::FLOAT) radiance.push_back(p[c]);
-            else if (type == OIIO::TypeDesc::UINT16) words.push_back(static_cast<std::uint16_t>(v * 65535.0f + 0.5f));
-            else bytes.push_back(to_display_byte(v));
-        }
-    data = type == OIIO::TypeDesc::FLOAT ? static_cast<const void*>(radiance.data())
-           : type == OIIO::TypeDesc::UINT16 ? static_cast<const void*>(words.data())
-                                             : static_cast<const void*>(bytes.data());
+    const void* data = image.pixels.data();
+    if (type == OIIO::TypeDesc::UINT16) {
+        words.reserve(3 * image.pixels.size());
+        for (const glm::vec3& p : image.pixels)
+            for (int c = 0; c < 3; ++c) words.push_back(static_cast<std::uint16_t>(std::clamp(p[c], 0.0f, 1.0f) * 65535.0f + 0.5f));
+        data = words.data();
+    } else if (type == OIIO::TypeDesc::UINT8) {
+        bytes.reserve(3 * image.pixels.size());
+        for (const glm::vec3& p : image.pixels)
+            for (int c = 0; c < 3; ++c) bytes.push_back(to_display_byte(std::clamp(p[c], 0.0f, 1.0f)));
+        data = bytes.data();
+    }
 
     try {
         AtomicFile file(path);  // a temporary file beside `path`, renamed over it on commit

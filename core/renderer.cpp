@@ -183,18 +183,23 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
     // Visibility pass: the z-buffer, and the winning triangle and barycentrics of each
     // pixel, over the band's triangles in mesh order.
     const std::size_t band = std::size_t(row_begin / kBandRows);
+    const Primitive** const winner_out = s.primitive.data();
+    float* const l1_out = s.l1.data();
+    float* const l2_out = s.l2.data();
     for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
         for (const Primitive* primitive : chunks_[chunk].bins[band]) {
             const ScreenTriangle& t = primitive->triangle;
-            rasterize(t, row_begin, row_end, [&](const Coverage& c) {
+            // Copies, so that the stores below cannot alias them.
+            const float inv_w0 = t.inv_w[0], inv_w1 = t.inv_w[1], inv_w2 = t.inv_w[2];
+            rasterize(t, row_begin, row_end, [=](const Coverage& c) {
                 // 1/w is linear in screen space: it is both the depth and the perspective weight.
-                const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
+                const float inv_w = c.l0 * inv_w0 + c.l1 * inv_w1 + c.l2 * inv_w2;
                 const std::size_t k = std::size_t(c.y - row_begin) * width + c.x;
                 if (!(inv_w > depth[k])) return;
                 depth[k] = inv_w;
-                s.primitive[k] = primitive;
-                s.l1[k] = c.l1;
-                s.l2[k] = c.l2;
+                winner_out[k] = primitive;
+                l1_out[k] = c.l1;
+                l2_out[k] = c.l2;
             });
         }
     }
@@ -263,17 +268,21 @@ void Renderer::flush_batch(BandScratch& s) {
     s.batch.count = 0;
 }
 
-Image apply_overflow(const Image& radiance, Overflow overflow) {
-    Image out = radiance;
+void apply_overflow_in_place(Image& image, Overflow overflow) {
     if (overflow == Overflow::clamp) {
-        for (glm::vec3& p : out.pixels) p = glm::clamp(p, 0.0f, 1.0f);
-        return out;
+        for (glm::vec3& p : image.pixels) p = glm::clamp(p, 0.0f, 1.0f);
+        return;
     }
     // Normalise: scale the whole image by its largest channel value.
     float largest = 0.0f;
-    for (const glm::vec3& p : out.pixels) largest = std::max({largest, p.x, p.y, p.z});
+    for (const glm::vec3& p : image.pixels) largest = std::max({largest, p.x, p.y, p.z});
     if (largest > 0.0f)
-        for (glm::vec3& p : out.pixels) p = glm::clamp(p / largest, 0.0f, 1.0f);
+        for (glm::vec3& p : image.pixels) p = glm::clamp(p / largest, 0.0f, 1.0f);
+}
+
+Image apply_overflow(const Image& radiance, Overflow overflow) {
+    Image out = radiance;
+    apply_overflow_in_place(out, overflow);
     return out;
 }
 

@@ -10,6 +10,7 @@
 #include "core/raster.h"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace shadelab {
@@ -36,6 +37,10 @@ public:
 
     // The depth buffer of the last render: 1/w of the nearest surface, 0 where none.
     const std::vector<float>& depth() const { return depth_; }
+
+    // Moves the last image out, for a caller that keeps it (the next render allocates
+    // a new one): at 2048^2 a copy would be another 48 MB.
+    Image take_image() { return std::exchange(radiance_, Image()); }
 
 private:
     // What the shading pass interpolates over one screen triangle, as planes in the
@@ -88,5 +93,7 @@ private:
 // The seed's two answers to intensities above 1: clamp each channel to [0,1],
 // or divide the whole image by its largest channel value.
 Image apply_overflow(const Image& radiance, Overflow overflow);
+// The same in place, for an image that is not needed afterwards.
+void apply_overflow_in_place(Image& radiance, Overflow overflow);
 
 }  // namespace shadelab

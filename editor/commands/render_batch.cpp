@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace shadelab::cli {
 
@@ -34,11 +35,20 @@ struct RenderedVariant {
     Image radiance;
 };
 
-// The image a job writes: one render, or its --compare variants side by side.
-Image output_image(const std::vector<RenderedVariant>& variants, const PlannedPreset& planned, bool floating) {
+// The image a job writes: one render, or its --compare variants side by side. With
+// `consume`, the variants' images are moved and treated in place, not copied (a 2048^2
+// image is 48 MB); they are then gone.
+Image output_image(std::vector<RenderedVariant>& variants, const PlannedPreset& planned, bool floating, bool consume) {
     std::vector<Image> images;
-    for (const RenderedVariant& v : variants)
-        images.push_back(floating ? v.radiance : apply_overflow(v.radiance, v.preset.scene->render.overflow));
+    for (RenderedVariant& v : variants) {
+        const Overflow overflow = v.preset.scene->render.overflow;
+        if (!consume) {
+            images.push_back(floating ? v.radiance : apply_overflow(v.radiance, overflow));
+            continue;
+        }
+        images.push_back(std::move(v.radiance));
+        if (!floating) apply_overflow_in_place(images.back(), overflow);
+    }
     if (images.size() == 1) return std::move(images.front());
     std::vector<LabelledImage> cells;
     for (std::size_t i = 0; i < images.size(); ++i)
@@ -58,9 +68,10 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
         if (planned.variants.empty()) sources.push_back(&planned.preset);
         for (const Preset& v : planned.variants) sources.push_back(&v);
 
-        Renderer renderer(pool);
         std::vector<double> repeat_ms(static_cast<std::size_t>(settings.repeat), 0.0);
         std::vector<RenderedVariant> variants;
+        // The renderer (and its depth buffer) is gone before the image is written.
+        std::optional<Renderer> renderer(std::in_place, pool);
         for (const Preset* source : sources) {
             RenderedVariant v{*source, {}};
             Scene& scene = v.preset.scene ? *v.preset.scene : v.preset.scene.emplace();
@@ -70,14 +81,16 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
             const Mesh mesh = build_mesh(scene.mesh, std::filesystem::path(planned.source).parent_path(), &result.warnings);
             for (double& ms : repeat_ms) {
                 const auto render_start = std::chrono::steady_clock::now();
-                renderer.render(material, scene, mesh);
+                renderer->render(material, scene, mesh);
                 ms += since(render_start);
             }
-            v.radiance = renderer.render(material, scene, mesh);
+            renderer->render(material, scene, mesh);
+            v.radiance = renderer->take_image();
             result.triangles += mesh.triangle_count();
             result.rendered_pixels += static_cast<long long>(scene.render.width) * scene.render.height;
             variants.push_back(std::move(v));
         }
+        renderer.reset();
         std::nth_element(repeat_ms.begin(), repeat_ms.begin() + repeat_ms.size() / 2, repeat_ms.end());
         result.median_render_ms = repeat_ms[repeat_ms.size() / 2];
 
@@ -91,7 +104,9 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
         if (!job.output.empty()) {
             const std::filesystem::path name = job.output == "-" ? std::filesystem::path("image." + settings.stdout_format) : job.output;
             const bool floating = is_float_format(name);
-            written = output_image(variants, planned, floating);
+            // A contact sheet of the other kind of values needs the radiance again.
+            const bool needed_again = settings.keep_for_sheet && settings.sheet_is_float != floating;
+            written = output_image(variants, planned, floating, !needed_again);
             written_kind = floating;
             result.width = written.width;
             result.height = written.height;
@@ -109,7 +124,7 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
         }
         if (settings.keep_for_sheet) {
             if (written_kind == settings.sheet_is_float) result.sheet_cell = std::move(written);
-            else result.sheet_cell = output_image(variants, planned, settings.sheet_is_float);
+            else result.sheet_cell = output_image(variants, planned, settings.sheet_is_float, true);
             if (job.output.empty()) {
                 result.width = result.sheet_cell.width;
                 result.height = result.sheet_cell.height;

@@ -203,6 +203,28 @@ TEST(Renderer, OverflowClampAndNormalize) {
     EXPECT_EQ(normalized.pixels[2], glm::vec3(0.0f));
 }
 
+TEST(Renderer, OverflowInPlaceGivesTheSameValues) {
+    Image clamped(3, 1), normalized(3, 1);
+    clamped.pixels = normalized.pixels = {{2, 1, 0.5f}, {0.25f, 0, 4}, {0, 0, 0}};
+    apply_overflow_in_place(clamped, Overflow::clamp);
+    EXPECT_EQ(clamped.pixels[0], glm::vec3(1, 1, 0.5f));
+    EXPECT_EQ(clamped.pixels[1], glm::vec3(0.25f, 0, 1));
+    apply_overflow_in_place(normalized, Overflow::normalize);  // largest channel: 4
+    EXPECT_EQ(normalized.pixels[0], glm::vec3(0.5f, 0.25f, 0.125f));
+    EXPECT_EQ(normalized.pixels[1], glm::vec3(0.0625f, 0, 1));
+}
+
+TEST(Renderer, TakenImageIsTheRenderAndTheNextRenderStillWorks) {
+    const Scene scene = small_scene(16);
+    const Mesh sphere = make_uv_sphere(12, 24);
+    Renderer renderer;
+    const Image copy = renderer.render(Material{}, scene, sphere);
+    const Image taken = renderer.take_image();
+    EXPECT_EQ(taken.width, 16);
+    EXPECT_EQ(taken.pixels, copy.pixels);
+    EXPECT_EQ(renderer.render(Material{}, scene, sphere).pixels, copy.pixels);  // a new image of the same size
+}
+
 TEST(Renderer, DisplayValueIsRound255I) {
     EXPECT_EQ(to_display_byte(0.0f), 0);
     EXPECT_EQ(to_display_byte(1.0f), 255);
