@@ -83,7 +83,12 @@ const glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 
 ScreenVertex project_vertex(const glm::vec4& clip, int width, int height) {
     ScreenVertex v{0, 0, 0.0f, inside_guard_band(clip, guard_band(width, height))};
-    if (v.projected) snap(clip, width, height, v.x, v.y, v.inv_w);
+    if (v.projected) {
+        std::int64_t x = 0, y = 0;
+        snap(clip, width, height, x, y, v.inv_w);
+        v.x = static_cast<std::int32_t>(x);  // within +-2^26: see ScreenVertex
+        v.y = static_cast<std::int32_t>(y);
+    }
     return v;
 }
 

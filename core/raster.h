@@ -42,8 +42,11 @@ void setup_triangle(const glm::vec4 clip[3], std::uint32_t source, int width, in
 // The renderer projects each vertex once and sets up the triangles whose three
 // vertices are projected from them, rather than projecting each vertex once per
 // triangle that uses it (about six times in a closed mesh).
+// 16 bytes, so that the vertex stage of a million-vertex mesh writes 16 MB rather than
+// 24 MB, and the triangles read them back from fewer cache lines. Inside the guard band
+// (+-2^18 pixels around a viewport of at most kMaxImageSide) the coordinates fit 32 bits.
 struct ScreenVertex {
-    std::int64_t x, y;  // fixed point, kSubpixelBits fractional bits, y down
+    std::int32_t x, y;  // fixed point, kSubpixelBits fractional bits, y down
     float inv_w;
     bool projected;     // false: a triangle using it goes through setup_triangle's clipper
 };

@@ -70,7 +70,6 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     }
 
     // Vertex stage: clip-space positions, and Gouraud's lighting at each vertex.
-    clip_.resize(vertex_count);
     screen_.resize(vertex_count);
     const bool gouraud = settings.shading == Shading::gouraud;
     if (gouraud) vertex_radiance_.resize(vertex_count);
@@ -78,8 +77,7 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     parallel(pool_, chunk_count(vertex_count, vertex_grain), [&](std::size_t chunk) {
         const std::size_t begin = chunk * vertex_grain, end = std::min(vertex_count, begin + vertex_grain);
         for (std::size_t v = begin; v < end; ++v) {
-            clip_[v] = projection.to_clip(mesh.positions[v]);
-            screen_[v] = project_vertex(clip_[v], width, height);
+            screen_[v] = project_vertex(projection.to_clip(mesh.positions[v]), width, height);
         }
         if (!gouraud) return;
         ShadingBatch batch;
@@ -114,7 +112,9 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
             if (screen[0].projected && screen[1].projected && screen[2].projected) {
                 setup_projected_triangle(screen, static_cast<std::uint32_t>(t), width, height, pieces);
             } else {
-                const glm::vec4 clip[3] = {clip_[index[0]], clip_[index[1]], clip_[index[2]]};
+                // The few triangles the clipper needs: their clip-space vertices again.
+                const glm::vec4 clip[3] = {projection.to_clip(mesh.positions[index[0]]), projection.to_clip(mesh.positions[index[1]]),
+                                           projection.to_clip(mesh.positions[index[2]])};
                 setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, pieces);
             }
             if (pieces.empty()) continue;
@@ -183,23 +183,18 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
     // Visibility pass: the z-buffer, and the winning triangle and barycentrics of each
     // pixel, over the band's triangles in mesh order.
     const std::size_t band = std::size_t(row_begin / kBandRows);
-    const Primitive** const winner_out = s.primitive.data();
-    float* const l1_out = s.l1.data();
-    float* const l2_out = s.l2.data();
     for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
         for (const Primitive* primitive : chunks_[chunk].bins[band]) {
             const ScreenTriangle& t = primitive->triangle;
-            // Copies, so that the stores below cannot alias them.
-            const float inv_w0 = t.inv_w[0], inv_w1 = t.inv_w[1], inv_w2 = t.inv_w[2];
-            rasterize(t, row_begin, row_end, [=](const Coverage& c) {
+            rasterize(t, row_begin, row_end, [&](const Coverage& c) {
                 // 1/w is linear in screen space: it is both the depth and the perspective weight.
-                const float inv_w = c.l0 * inv_w0 + c.l1 * inv_w1 + c.l2 * inv_w2;
+                const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
                 const std::size_t k = std::size_t(c.y - row_begin) * width + c.x;
                 if (!(inv_w > depth[k])) return;
                 depth[k] = inv_w;
-                winner_out[k] = primitive;
-                l1_out[k] = c.l1;
-                l2_out[k] = c.l2;
+                s.primitive[k] = primitive;
+                s.l1[k] = c.l1;
+                s.l2[k] = c.l2;
             });
         }
     }

@@ -75,7 +75,6 @@ private:
     ShadingContext ctx_;
     Image radiance_;
     std::vector<float> depth_;
-    std::vector<glm::vec4> clip_;            // per vertex
     std::vector<ScreenVertex> screen_;       // per vertex, projected once for all its triangles
     std::vector<glm::vec3> vertex_radiance_; // per vertex, Gouraud
     std::vector<glm::vec3> face_radiance_;   // per triangle, flat
