@@ -1,13 +1,15 @@
-// shadelab_profile_frame [SIZE] [LIGHTS] [FRAMES] [SHADING] [TRIANGLES]: renders the default
-// sphere (SIZE² pixels, LIGHTS point lights, SHADING phong|gouraud|flat, a UV sphere of about
-// TRIANGLES triangles, default the preset's 48 × 96) FRAMES times on the calling thread and
-// nothing else, for profilers: `valgrind --tool=callgrind` counts the instructions of
-// exactly these frames (divide by FRAMES + 1, the first frame allocates), `perf record`
+// shadelab_profile_frame [SIZE] [LIGHTS] [FRAMES] [SHADING] [TRIANGLES] [THREADS]: renders
+// the default sphere (SIZE² pixels, LIGHTS point lights, SHADING phong|gouraud|flat, a UV
+// sphere of about TRIANGLES triangles, default the preset's 48 × 96) FRAMES times, on the
+// calling thread or on a pool of THREADS (counting the caller), and nothing else, for
+// profilers: `valgrind --tool=callgrind` counts the instructions of exactly these frames
+// (run it with FRAMES and with 0, and divide the difference by FRAMES), `perf record`
 // samples them without the benchmark's scene set-up. It prints the fastest and the median
 // frame: on a loaded machine the fastest frame is the steadier figure for comparing builds.
 #include "bench/scenes.h"
 
 #include "core/renderer.h"
+#include "core/thread_pool.h"
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +27,7 @@ int main(int argc, char** argv) {
     const int frames = argc > 3 ? std::atoi(argv[3]) : 10;
     const char* shading_name = argc > 4 ? argv[4] : "phong";
     const long triangles = argc > 5 ? std::atol(argv[5]) : 0;
+    const int threads = argc > 6 ? std::atoi(argv[6]) : 1;
     const Shading shading = !std::strcmp(shading_name, "gouraud") ? Shading::gouraud
                             : !std::strcmp(shading_name, "flat")  ? Shading::flat
                                                                   : Shading::phong;
@@ -32,7 +35,8 @@ int main(int argc, char** argv) {
     const int stacks = triangles > 0 ? int(std::lround((1.0 + std::sqrt(1.0 + double(triangles))) / 2.0)) : 48;
     const auto mesh = std::make_shared<const Mesh>(make_uv_sphere(stacks, 2 * stacks));
     const bench::Frame frame = bench::sphere_frame(size, shading, lights, mesh);
-    Renderer renderer;
+    std::unique_ptr<ThreadPool> pool = threads > 1 ? std::make_unique<ThreadPool>(unsigned(threads)) : nullptr;
+    Renderer renderer(pool.get());
     double sum = 0.0;
     std::vector<double> ms;
     for (int f = 0; f <= frames; ++f) {
