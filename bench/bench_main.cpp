@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
@@ -131,6 +132,31 @@ private:
     std::set<std::string> medians_;
 };
 
+// How fast this machine runs the simplest work there is: eight independent chains of
+// 64-bit additions, so that nothing but the core's issue rate limits them (a 2.6 GHz core
+// of the Xeon family this benchmark ran on issues about four per cycle, about 10 per ns).
+// Best of five runs of 10^8 additions, in additions per nanosecond. Printed with the
+// results so that absolute times from a shared or throttled machine can be read.
+double additions_per_ns() {
+    constexpr int kRounds = 12'500'000;
+    double best = 0.0;
+    for (int run = 0; run < 5; ++run) {
+        long chain[8] = {0, 1, 2, 3, 4, 5, 6, 7};
+        const auto start = std::chrono::steady_clock::now();
+        for (int i = 0; i < kRounds; ++i)
+            for (long& c : chain) {
+                c += 3;
+                __asm__ volatile("" : "+r"(c));  // keeps each addition, and the chains apart
+            }
+        const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+        long sum = 0;
+        for (long c : chain) sum += c;
+        if (sum != 8L * 3 * kRounds + 28) std::abort();
+        best = std::max(best, 8.0 * kRounds / ns);
+    }
+    return best;
+}
+
 // The Markdown table of docs/BENCHMARKS.md: wall-clock medians, process CPU time
 // (all threads) and the headline ratios, ours / llvmpipe.
 std::string summary_table(const Shared& shared, const SummaryReporter& report, const std::map<std::string, Timing>& single) {
@@ -213,7 +239,11 @@ int main(int argc, char** argv) {
     benchmark::RunSpecifiedBenchmarks(&reporter);
     benchmark::Shutdown();
 
-    const std::string table = summary_table(shared, reporter, single);
+    std::ostringstream calibration;
+    calibration.precision(2);
+    calibration << std::fixed << "Machine: " << additions_per_ns()
+                << " independent integer additions per ns (best of 5; an unshared 2.6 GHz core of this family: about 10)\n\n";
+    const std::string table = calibration.str() + summary_table(shared, reporter, single);
     std::cout << "\nReference: " << (shared.gl ? shared.gl->renderer_name() : "none") << "; our pool: " << shared.pool.size() << " threads\n\n"
               << table;
     if (!summary_path.empty()) std::ofstream(summary_path) << table;
