@@ -5,11 +5,13 @@
 // dropped: newest wins). take() returns the newest finished image.
 //
 // Full or coarse first (ResolutionRule below). A request goes straight to full
-// resolution when its full image is expected within the frame budget, 8 ms:
-// half of a 60 Hz frame, so that the image is ready for the next frame with
-// the other half left to the UI thread's own work (on the same two cores) and
-// to a render that takes twice as long as the last one on a busy machine. The
-// expected time is the last full image's, scaled up by the pixel count when
+// resolution when its full image is expected within the frame budget, 12 ms.
+// The next frame begins a 60 Hz frame (16.7 ms) after the one that submitted
+// the request, and the request leaves a millisecond or two into it: 12 ms
+// leaves about 3 ms for that, the worker's wake-up and a render slower than
+// expected. (Measured on a loaded 2-core machine, docs/BENCHMARKS.md: full
+// 512^2 images of 9 to 10 ms made the next frame for 92 to 97 % of a drag's
+// edits.) The expected time is the last full image's, scaled up by the pixel count when
 // the request is larger (render time grows at most in proportion to pixels),
 // or the one before it if that is less (one busy moment does not count).
 // Otherwise, and before any full image was measured, a coarse image
@@ -70,9 +72,9 @@ struct RenderResult {
 // Whether a request's first image is full or coarse: the rule above, over
 // what the worker has measured (plain data; times in milliseconds).
 struct ResolutionRule {
-    static constexpr double kFrameBudgetMs = 8.0;
+    static constexpr double kFrameBudgetMs = 12.0;
     static constexpr double kRetryMs = 250.0;
-    static constexpr double kSlowFactor = 4.0;  // over kSlowFactor x the budget: no retries
+    static constexpr double kSlowFactor = 2.0;  // over kSlowFactor x the budget: no retries
     double budget_ms = kFrameBudgetMs;
 
     // `now_ms`: a steady clock's time when the request is taken.

@@ -143,14 +143,16 @@ TEST(EditorDragLatency, At512EachEditsFullImageIsOnScreenInTheNextFrame) {
     EXPECT_EQ(full.never, 0) << report.str();
     // The target applies where the renderer is fast enough: the
     // editor's worker draws full images during a drag when they take under
-    // its 8 ms budget (editor/render_worker.h). On a machine that other work
-    // keeps busy (a full render here over half that budget), coarse images
-    // are the right answer, and only their promptness is checked.
-    constexpr double kFrameBudgetMs = 8.0;  // ResolutionRule::kFrameBudgetMs
-    if (render_ms < kFrameBudgetMs / 2) {
+    // its 12 ms budget (editor/render_worker.h). Inside the editor, with the UI
+    // thread, Xvfb and llvmpipe on the same cores, a render takes about twice
+    // what it takes here; so where a render here takes over a third of the
+    // budget (other work keeps the machine busy), coarse images are the
+    // editor's right answer, and only their promptness is checked.
+    constexpr double kFrameBudgetMs = 12.0;  // ResolutionRule::kFrameBudgetMs
+    if (render_ms < kFrameBudgetMs / 3) {
         // With a tolerance: a render that another process delays past a frame
-        // shows one frame late, and the worker then draws coarse images for a
-        // quarter of a second. 90 % of the edits in the next frame still fails
+        // shows one frame late, and two slow ones in a row make the worker
+        // draw coarse images for a quarter of a second. 90 % of the edits in the next frame still fails
         // at once if the drag were coarse (0 %) or each image a frame late.
         EXPECT_GE(10 * full.next, 9 * full.edits) << report.str() << "\n" << read_file(dir.path("frames.txt"));
     } else {

@@ -186,9 +186,10 @@ TEST(ResolutionRule, OneSlowFullImageAmongFastOnesDoesNotCount) {
 
 TEST(ResolutionRule, OverTheBudgetADragTriesFullAgainAfterAQuarterSecond) {
     ResolutionRule rule;
+    const double budget = ResolutionRule::kFrameBudgetMs;
     rule.learn(k512, k512, 3.0, 900.0);
-    rule.learn(k512, k512, 12.0, 984.0);
-    rule.learn(k512, k512, 10.0, 1000.0);  // busy for longer
+    rule.learn(k512, k512, 1.5 * budget, 984.0);
+    rule.learn(k512, k512, 1.25 * budget, 1000.0);  // busy for longer
     EXPECT_FALSE(rule.full_first(k512, k512, true, 1016.0));
     EXPECT_FALSE(rule.full_first(k512, k512, true, 1000.0 + ResolutionRule::kRetryMs - 1.0));
     EXPECT_TRUE(rule.full_first(k512, k512, true, 1000.0 + ResolutionRule::kRetryMs));
@@ -201,10 +202,11 @@ TEST(ResolutionRule, OverTheBudgetADragTriesFullAgainAfterAQuarterSecond) {
 
 TEST(ResolutionRule, AFirstImageOfASizeOverTheBudgetIsRetriedAtOnce) {
     ResolutionRule rule;
-    rule.learn(k512, k512, 20.0, 1000.0);  // the first image: new buffers, a cold cache
+    const double slow = 1.5 * ResolutionRule::kFrameBudgetMs;
+    rule.learn(k512, k512, slow, 1000.0);  // the first image: new buffers, a cold cache
     EXPECT_TRUE(rule.full_first(k512, k512, true, 1016.0));
     EXPECT_FALSE(rule.full_first(k512, k512, false, 1016.0)) << "not a drag: coarse, then full";
-    rule.learn(k512, k512, 20.0, 1032.0);  // as slow the second time: now it waits
+    rule.learn(k512, k512, slow, 1032.0);  // as slow the second time: now it waits
     EXPECT_FALSE(rule.full_first(k512, k512, true, 1048.0));
 }
 
@@ -222,7 +224,7 @@ TEST(ResolutionRule, ALargerImageIsExpectedToTakeLongerInProportionToItsPixels) 
     rule.learn(k512, k512, 3.0, 984.0);
     rule.learn(k512, k512, 3.0, 1000.0);
     EXPECT_TRUE(rule.full_first(2 * k512, k512, true, 1016.0));       // 6 ms expected
-    EXPECT_FALSE(rule.full_first(2 * k512, 2 * k512, true, 1016.0));  // 12 ms
+    EXPECT_FALSE(rule.full_first(3 * k512, 2 * k512, true, 1016.0));  // 18 ms
     EXPECT_TRUE(rule.full_first(k512 / 4, k512 / 4, true, 1016.0));   // smaller: no longer
 }
 
