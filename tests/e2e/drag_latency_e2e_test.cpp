@@ -165,9 +165,11 @@ TEST(EditorDragLatency, AFrameLogThatCannotBeWrittenIsABadArgument) {
     if (!have("xvfb-run")) GTEST_SKIP() << "needs xvfb-run (make test installs it)";
     TempDir dir;
     const std::string file = dir.path("no-such-folder/frames.txt");
-    const int code = run_in_xvfb(dir, "\"$SHADELAB\" --frame-log '" + file + "' --screenshot '" + dir.path("shot.png") +
-                                          "' && exit 0 || exit $?\n");
-    EXPECT_EQ(code, 2) << read_file(dir.path("log"));
+    // The editor's own exit code, kept apart from xvfb-run's (which can fail to
+    // clean up after a client that leaves within a few milliseconds).
+    run_in_xvfb(dir, "code=0; \"$SHADELAB\" --frame-log '" + file + "' --screenshot '" + dir.path("shot.png") + "' || code=$?\n" +
+                         "echo $code > '" + dir.path("code") + "'\nsleep 0.3\n");
+    EXPECT_EQ(read_file(dir.path("code")), "2\n") << read_file(dir.path("log"));
     EXPECT_NE(read_file(dir.path("log")).find(file + ": cannot write the frame log"), std::string::npos) << read_file(dir.path("log"));
     EXPECT_FALSE(std::filesystem::exists(dir.path("shot.png")));
 }
