@@ -83,18 +83,21 @@ struct Histogram {
 };
 
 // What the editor's worker takes for a full image of the same scene on this
-// machine now (milliseconds, median of 9): render, overflow, display bytes.
+// machine now (milliseconds, median of 9): the render and its display bytes,
+// written into a buffer kept between frames as the worker does.
 double full_render_ms() {
     ThreadPool pool;
     Renderer renderer(&pool);
     const Material material;
     const Scene scene;  // the default scene at 512 x 512, as the test's preset
     const Mesh mesh = build_mesh(scene.mesh);
+    std::vector<std::uint8_t> bytes(std::size_t(scene.render.width) * scene.render.height * 3);
     std::vector<double> times;
     for (int i = 0; i < 10; ++i) {
         const auto start = std::chrono::steady_clock::now();
         const Image& radiance = renderer.render(material, scene, mesh);
-        const std::vector<std::uint8_t> bytes = to_display_bytes(apply_overflow(radiance, scene.render.overflow));
+        for (std::size_t p = 0; p < radiance.pixels.size(); ++p)
+            for (int c = 0; c < 3; ++c) bytes[3 * p + c] = to_display_byte(radiance.pixels[p][c]);
         if (i > 0) times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
         std::this_thread::sleep_for(std::chrono::milliseconds(16));  // as between the frames of a drag
     }
