@@ -133,8 +133,8 @@ private:
 };
 
 // How fast this machine runs the simplest work there is: eight independent chains of
-// 64-bit additions, so that nothing but the core's issue rate limits them (a 2.6 GHz core
-// of the Xeon family this benchmark ran on issues about four per cycle, about 10 per ns).
+// 64-bit additions, so that nothing but the core's issue rate limits them (at four per
+// cycle, a 2.6 GHz core would do 10.4 per ns).
 // Best of five runs of 10^8 additions, in additions per nanosecond. Printed with the
 // results so that absolute times from a shared or throttled machine can be read.
 double additions_per_ns() {
@@ -242,7 +242,7 @@ int main(int argc, char** argv) {
     std::ostringstream calibration;
     calibration.precision(2);
     calibration << std::fixed << "Machine: " << additions_per_ns()
-                << " independent integer additions per ns (best of 5; an unshared 2.6 GHz core of this family: about 10)\n\n";
+                << " independent integer additions per ns (best of 5; four per cycle at 2.6 GHz would be 10.4)\n\n";
     const std::string table = calibration.str() + summary_table(shared, reporter, single);
     std::cout << "\nReference: " << (shared.gl ? shared.gl->renderer_name() : "none") << "; our pool: " << shared.pool.size() << " threads\n\n"
               << table;
