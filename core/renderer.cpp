@@ -69,7 +69,7 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
         }
     }
 
-    // Vertex stage: clip-space positions, and Gouraud's lighting at each vertex.
+    // Vertex stage: each vertex projected and snapped to pixels once, and Gouraud's lighting at each vertex.
     screen_.resize(vertex_count);
     const bool gouraud = settings.shading == Shading::gouraud;
     if (gouraud) vertex_radiance_.resize(vertex_count);
