@@ -11,7 +11,8 @@ void PanelContext::place(std::string_view label) {
 }
 
 void tooltip(const char* text) {
-    if (text && *text && ImGui::IsItemHovered()) {
+    // Not while a widget is held: a dragged field's own help would cover its neighbours.
+    if (text && *text && ImGui::IsItemHovered() && !ImGui::IsAnyItemActive()) {
         ImGui::BeginTooltip();
         ImGui::PushTextWrapPos(ImGui::GetFontSize() * 28.0f);
         ImGui::TextUnformatted(text);

@@ -29,7 +29,7 @@ struct PanelContext {
     void place(std::string_view label);
 };
 
-// Shows `text` as a tooltip while the last item is hovered.
+// Shows `text` as a tooltip while the last item is hovered and no widget is held.
 void tooltip(const char* text);
 
 // An RGB colour: a swatch with the colour picker, then the three channels as

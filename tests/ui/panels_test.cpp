@@ -9,6 +9,7 @@
 
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
+#include <imgui_internal.h>
 
 #include <cstring>
 #include <filesystem>
@@ -78,6 +79,32 @@ TEST_F(PanelTest, DraggingKdRedChangesOnlyKdRed) {
     EXPECT_TRUE(same_bits(after.ka, before.ka));
     EXPECT_TRUE(same_bits(after.ks, before.ks));
     EXPECT_TRUE(same_bits(after.shininess, before.shininess));
+}
+
+// Whether a tooltip was drawn in the last frame (ImGui names its tooltip windows so).
+bool tooltip_shown() {
+    ImGuiWindow* window = ImGui::FindWindowByName("##Tooltip_00");
+    return window && window->Active;
+}
+
+TEST_F(PanelTest, AFieldsTooltipShowsOnHoverAndHidesWhileItIsDragged) {
+    material_frame();
+    const ui::WidgetRect kd = HeadlessImGui::find(layout, "kd");
+    const float x = kd.min.x + (kd.max.x - kd.min.x) / 2, y = (kd.min.y + kd.max.y) / 2;
+    imgui.mouse(x, y, false);
+    for (int i = 0; i < 30; ++i) material_frame();
+    EXPECT_TRUE(tooltip_shown()) << "kd explains itself on hover";
+    imgui.mouse(x, y, true);
+    material_frame();
+    for (int i = 1; i <= 6; ++i) {
+        imgui.mouse(x + 5.0f * float(i), y, true);
+        material_frame();
+        EXPECT_FALSE(tooltip_shown()) << "no tooltip over the fields while one is dragged (step " << i << ")";
+    }
+    imgui.mouse(x + 30.0f, y, false);
+    material_frame();
+    material_frame();
+    EXPECT_TRUE(tooltip_shown()) << "back on hover once released";
 }
 
 TEST_F(PanelTest, OneDragIsOneUndoStepAndUndoRedoRestoreExactly) {
