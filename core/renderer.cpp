@@ -54,19 +54,19 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     const std::size_t vertex_count = mesh.positions.size();
     const std::size_t triangle_count = mesh.triangle_count();
 
-    if (radiance_.width != width || radiance_.height != height) {
-        radiance_ = Image(width, height);
-        depth_.assign(std::size_t(width) * height, 0.0f);
-        scratch_.clear();
-    }
+    // Buffers resized in place (every pixel is written below): a vector keeps its
+    // capacity, so going back to an earlier, larger size (the editor's coarse and
+    // full previews alternate) allocates and faults in nothing new.
+    radiance_.width = width;
+    radiance_.height = height;
+    radiance_.pixels.resize(std::size_t(width) * height);
+    depth_.resize(radiance_.pixels.size());
     const std::size_t workers = pool_ ? pool_->size() : 1;
-    if (scratch_.size() != workers) {
-        scratch_.resize(workers);
-        for (BandScratch& s : scratch_) {
-            s.primitive.resize(std::size_t(kBandRows) * width);
-            s.l1.resize(s.primitive.size());
-            s.l2.resize(s.primitive.size());
-        }
+    scratch_.resize(workers);
+    for (BandScratch& s : scratch_) {
+        s.primitive.resize(std::size_t(kBandRows) * width);
+        s.l1.resize(s.primitive.size());
+        s.l2.resize(s.primitive.size());
     }
 
     // Vertex stage: each vertex projected and snapped to pixels once, and Gouraud's lighting at each vertex.
@@ -263,14 +263,19 @@ void Renderer::flush_batch(BandScratch& s) {
     s.batch.count = 0;
 }
 
+float largest_channel(const Image& image) {
+    float largest = 0.0f;
+    for (const glm::vec3& p : image.pixels) largest = std::max({largest, p.x, p.y, p.z});
+    return largest;
+}
+
 void apply_overflow_in_place(Image& image, Overflow overflow) {
     if (overflow == Overflow::clamp) {
         for (glm::vec3& p : image.pixels) p = glm::clamp(p, 0.0f, 1.0f);
         return;
     }
     // Normalise: scale the whole image by its largest channel value.
-    float largest = 0.0f;
-    for (const glm::vec3& p : image.pixels) largest = std::max({largest, p.x, p.y, p.z});
+    const float largest = largest_channel(image);
     if (largest > 0.0f)
         for (glm::vec3& p : image.pixels) p = glm::clamp(p / largest, 0.0f, 1.0f);
 }

@@ -94,5 +94,8 @@ private:
 Image apply_overflow(const Image& radiance, Overflow overflow);
 // The same in place, for an image that is not needed afterwards.
 void apply_overflow_in_place(Image& radiance, Overflow overflow);
+// The largest channel value of the image (0 for an empty or all-black one): what
+// normalise divides by.
+float largest_channel(const Image& image);
 
 }  // namespace shadelab

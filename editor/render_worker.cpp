@@ -43,9 +43,7 @@ double now_ms() { return std::chrono::duration<double, std::milli>(std::chrono::
 // the two whole-image copies (they took as long as a 512^2 render). Returns
 // the overflow factor: 1 for clamp; for normalise, 1 / the largest channel value.
 float write_display_bytes(const Image& radiance, Overflow overflow, int x0, int x1, std::vector<std::uint8_t>& rgb) {
-    float largest = 0.0f;
-    if (overflow == Overflow::normalize)
-        for (const glm::vec3& p : radiance.pixels) largest = std::max({largest, p.x, p.y, p.z});
+    const float largest = overflow == Overflow::normalize ? largest_channel(radiance) : 0.0f;
     const bool scaled = largest > 0.0f;
     for (int y = 0; y < radiance.height; ++y)
         for (int x = x0; x < x1; ++x) {
@@ -108,10 +106,7 @@ void RenderWorker::wait_idle() {
 
 void RenderWorker::run() {
     ThreadPool pool(threads_);
-    // One renderer per resolution: each keeps its buffers at its own size.
-    // (One renderer alternating between 128^2 and 512^2 rebuilt them at each
-    // switch, which made a 512^2 image take twice as long.)
-    Renderer coarse_renderer(&pool), full_renderer(&pool);
+    Renderer renderer(&pool);  // keeps its buffers' capacity as coarse and full images alternate
     std::unique_lock lock(mutex_);
     for (;;) {
         wake_.wait(lock, [this] { return stopping_ || pending_; });
@@ -124,7 +119,7 @@ void RenderWorker::run() {
         // The first image: full or coarse, as the rule says.
         const RenderSettings& size = request.model.scene.render;
         const bool full = rule_.full_first(size.width, size.height, request.interactive, now_ms());
-        RenderResult first = render(full ? full_renderer : coarse_renderer, request, !full, serial);
+        RenderResult first = render(renderer, request, !full, serial);
         if (full && first.error.empty()) rule_.learn(size.width, size.height, first.milliseconds, now_ms());
         lock.lock();
         // A coarse image is followed by the full one unless the user is still
@@ -134,7 +129,7 @@ void RenderWorker::run() {
         lock.unlock();
         if (on_result_) on_result_();
         if (!final) {
-            RenderResult second = render(full_renderer, request, false, serial);
+            RenderResult second = render(renderer, request, false, serial);
             if (second.error.empty()) rule_.learn(size.width, size.height, second.milliseconds, now_ms());
             lock.lock();
             const bool superseded = pending_.has_value();  // newest wins: drop a stale image

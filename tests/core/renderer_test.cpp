@@ -225,6 +225,19 @@ TEST(Renderer, TakenImageIsTheRenderAndTheNextRenderStillWorks) {
     EXPECT_EQ(renderer.render(Material{}, scene, sphere).pixels, copy.pixels);  // a new image of the same size
 }
 
+TEST(Renderer, ASmallerFrameKeepsTheLargerBuffersAndGivesTheSameImage) {
+    const Mesh sphere = make_uv_sphere(12, 24);
+    Renderer renderer, fresh;
+    renderer.render(Material{}, small_scene(64), sphere);
+    const Image& small = renderer.render(Material{}, small_scene(16), sphere);
+    EXPECT_EQ(small.width, 16);
+    EXPECT_EQ(small.pixels.size(), 256u);
+    EXPECT_GE(small.pixels.capacity(), 64u * 64u) << "the 64 x 64 buffer is kept, not given back";
+    EXPECT_EQ(small.pixels, fresh.render(Material{}, small_scene(16), sphere).pixels);
+    EXPECT_EQ(renderer.depth(), fresh.depth());
+    EXPECT_EQ(renderer.render(Material{}, small_scene(64), sphere).pixels, fresh.render(Material{}, small_scene(64), sphere).pixels);
+}
+
 TEST(Renderer, DisplayValueIsRound255I) {
     EXPECT_EQ(to_display_byte(0.0f), 0);
     EXPECT_EQ(to_display_byte(1.0f), 255);
