@@ -11,5 +11,7 @@ target_link_libraries(shadelab_core
 # trap semantics, so that sqrt and the selects vectorise (docs/BENCHMARKS.md).
 set_source_files_properties(illumination_batch.cpp PROPERTIES
   COMPILE_OPTIONS "-fopenmp-simd;-fno-math-errno;-fno-trapping-math")
+# The renderer's visibility pass: a span's lanes are an `omp simd` loop.
+set_source_files_properties(renderer.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")
 # Triangle set-up: no errno, so that llrint is one instruction rather than a call.
 set_source_files_properties(raster.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

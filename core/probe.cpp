@@ -51,9 +51,8 @@ PixelProbe probe_pixel(const Material& material, const Scene& scene, const Mesh&
             if (x < s.x_min || x > s.x_max || y < s.y_min || y > s.y_max) continue;
             rasterize(s, y, y + 1, [&](const Coverage& c) {
                 if (c.x != x) return;
-                const float inv_w = c.l0 * s.inv_w[0] + c.l1 * s.inv_w[1] + c.l2 * s.inv_w[2];
-                if (!(inv_w > best)) return;
-                best = inv_w;
+                if (!(c.inv_w > best)) return;
+                best = c.inv_w;
                 hit_triangle = s;
                 hit_coverage = c;
                 probe.hit = true;
@@ -69,7 +68,7 @@ PixelProbe probe_pixel(const Material& material, const Scene& scene, const Mesh&
     const glm::vec3 &a = mesh.positions[vertex[0]], &b = mesh.positions[vertex[1]], &cc = mesh.positions[vertex[2]];
 
     // Barycentrics in the source triangle, perspective-correct or in screen space, as the renderer.
-    const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
+    const float inv_w = c.inv_w;
     glm::vec3 weights(c.l0, c.l1, c.l2);
     if (scene.render.perspective_correct) weights = weights * glm::vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]) / inv_w;
     const glm::vec3 bary = weights.x * t.source_bary[0] + weights.y * t.source_bary[1] + weights.z * t.source_bary[2];

@@ -29,8 +29,6 @@ int clip_polygon(const ClipVertex* in, int count, ClipVertex* out, Distance dist
     return n;
 }
 
-std::int64_t floor_div(std::int64_t a, std::int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
-
 // Keep screen coordinates within +-2^18 pixels so the integer edge functions cannot overflow.
 float guard_band(int width, int height) { return std::max(1.0f, 262144.0f / static_cast<float>(std::max(width, height))); }
 

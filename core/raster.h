@@ -20,6 +20,9 @@ namespace shadelab {
 inline constexpr int kSubpixelBits = 8;
 inline constexpr std::int64_t kSubpixel = std::int64_t{1} << kSubpixelBits;
 
+// floor(n / d) for d > 0 (C++'s / truncates toward zero).
+inline std::int64_t floor_div(std::int64_t n, std::int64_t d) { return n >= 0 ? n / d : -((-n + d - 1) / d); }
+
 // A clipped triangle in pixel space. Its vertices carry their barycentric
 // coordinates in the source mesh triangle, so every attribute is interpolated
 // from the source triangle's own vertices however the clipper cut it.
@@ -57,16 +60,26 @@ ScreenVertex project_vertex(const glm::vec4& clip, int width, int height);
 void setup_projected_triangle(const ScreenVertex vertex[3], std::uint32_t source, int width, int height,
                               std::vector<ScreenTriangle>& out);
 
-// Screen-space barycentrics of a covered pixel centre.
-struct Coverage {
-    int x, y;
-    float l0, l1, l2;  // sum to 1
+// One row's run of covered pixel centres: pixels x .. x + count - 1 of row y, and
+// the planes the triangle interpolates along it. The screen-space barycentrics l1,
+// l2 (l0 = 1 - l1 - l2) and 1/w (linear in screen space: both the depth and the
+// perspective weight) at pixel x + i are value + i * step.
+struct Span {
+    int y, x, count;
+    float l1, l2, inv_w;     // at pixel x
+    float dl1, dl2, dinv_w;  // per pixel to the right, the same for every span of a triangle
+    float l1_at(int i) const { return l1 + static_cast<float>(i) * dl1; }
+    float l2_at(int i) const { return l2 + static_cast<float>(i) * dl2; }
+    float inv_w_at(int i) const { return inv_w + static_cast<float>(i) * dinv_w; }
 };
 
-// Calls fragment(Coverage) for each pixel centre of rows [row_begin, row_end)
-// that the triangle covers under the top-left rule, row by row, left to right.
-template <class Fragment>
-void rasterize(const ScreenTriangle& t, int row_begin, int row_end, Fragment&& fragment) {
+// Calls span(const Span&) for each row of [row_begin, row_end) in which the triangle
+// covers pixel centres under the top-left rule, top to bottom. The triangle is
+// convex, so a row's covered centres are one span; its ends are solved exactly from
+// the integer edge functions, with one division per edge for the first row (and one
+// more for the row step) and none per row after it.
+template <class SpanFn>
+[[gnu::always_inline]] inline void rasterize_spans(const ScreenTriangle& t, int row_begin, int row_end, SpanFn&& span) {
     const int y0 = std::max(t.y_min, row_begin), y1 = std::min(t.y_max, row_end - 1);
     if (y0 > y1) return;
     // Edge i is opposite vertex i: from vertex i+1 to vertex i+2. Its function
@@ -82,31 +95,94 @@ void rasterize(const ScreenTriangle& t, int row_begin, int row_end, Fragment&& f
         const bool top_left = a[i] > 0 || (a[i] == 0 && b[i] > 0);
         row_w[i] = a[i] * (px0 - t.x[j]) + b[i] * (py0 - t.y[j]) - (top_left ? 0 : 1);
     }
-    // Twice the triangle's area: edge 0's function at vertex 0.
-    const double area = static_cast<double>(a[0]) * (t.x[0] - t.x[1]) + static_cast<double>(b[0]) * (t.y[0] - t.y[1]);
-    const float inv = static_cast<float>(1.0 / area);
-    const int columns = t.x_max - t.x_min;
-    for (int y = y0; y <= y1; ++y, row_w[0] += b[0] * kSubpixel, row_w[1] += b[1] * kSubpixel, row_w[2] += b[2] * kSubpixel) {
-        // The triangle is convex, so the covered pixels of a row are one span [lo, hi]
-        // of offsets from x_min: solve w_i + a_i S dx >= 0 for each edge, exactly.
-        std::int64_t lo = 0, hi = columns;
-        for (int i = 0; i < 3; ++i) {
-            const std::int64_t step = a[i] * kSubpixel, w = row_w[i];
-            if (step > 0) {
-                if (w < 0) lo = std::max(lo, (-w + step - 1) / step);  // ceil(-w / step)
-            } else if (step < 0) {
-                hi = w < 0 ? -1 : std::min(hi, w / -step);  // floor(w / -step)
-            } else if (w < 0) {
-                hi = -1;
-            }
+    // The planes: l1 = w1 / area, l2 = w2 / area, and 1/w = l0 w0' + l1 w1' + l2 w2'
+    // (w' the vertices' 1/w), with area twice the triangle's area (edge 0 at vertex 0).
+    // Set up at the first span: most triangles of a dense mesh cover no pixel centre.
+    Span s{};
+    float inv = 0.0f, dinv_w1 = 0.0f, dinv_w2 = 0.0f;
+    bool planes = false;
+    const auto emit = [&](int y, std::int64_t lo, std::int64_t hi) {
+        if (!planes) {
+            const double area = static_cast<double>(a[0]) * (t.x[0] - t.x[1]) + static_cast<double>(b[0]) * (t.y[0] - t.y[1]);
+            inv = static_cast<float>(1.0 / area);
+            dinv_w1 = t.inv_w[1] - t.inv_w[0], dinv_w2 = t.inv_w[2] - t.inv_w[0];
+            s.dl1 = static_cast<float>(a[1] * kSubpixel) * inv;
+            s.dl2 = static_cast<float>(a[2] * kSubpixel) * inv;
+            s.dinv_w = s.dl1 * dinv_w1 + s.dl2 * dinv_w2;
+            planes = true;
         }
-        if (lo > hi) continue;
-        std::int64_t w1 = row_w[1] + a[1] * kSubpixel * lo, w2 = row_w[2] + a[2] * kSubpixel * lo;
-        for (int x = t.x_min + int(lo); x <= t.x_min + int(hi); ++x, w1 += a[1] * kSubpixel, w2 += a[2] * kSubpixel) {
-            const float l1 = static_cast<float>(w1) * inv, l2 = static_cast<float>(w2) * inv;
-            fragment(Coverage{x, y, 1.0f - l1 - l2, l1, l2});
+        s.y = y;
+        s.x = t.x_min + static_cast<int>(lo);
+        s.count = static_cast<int>(hi - lo + 1);
+        // At the first covered pixel, from the exact edge functions there.
+        s.l1 = static_cast<float>(row_w[1] + a[1] * kSubpixel * lo) * inv;
+        s.l2 = static_cast<float>(row_w[2] + a[2] * kSubpixel * lo) * inv;
+        s.inv_w = t.inv_w[0] + s.l1 * dinv_w1 + s.l2 * dinv_w2;
+        span(static_cast<const Span&>(s));
+    };
+    const int columns = t.x_max - t.x_min;
+    if (columns == 0) {
+        // One pixel centre per row (most triangles of a dense mesh): inside all three edges or not.
+        for (int y = y0; y <= y1; ++y, row_w[0] += b[0] * kSubpixel, row_w[1] += b[1] * kSubpixel, row_w[2] += b[2] * kSubpixel)
+            if ((row_w[0] >= 0) & (row_w[1] >= 0) & (row_w[2] >= 0)) emit(y, 0, 0);
+        return;
+    }
+    // Pixel x_min + dx of a row is inside edge i when w_i + a_i S dx >= 0 (S = kSubpixel):
+    // for a_i > 0, dx >= ceil(-w_i / (a_i S)) = -floor(w_i / (a_i S)); for a_i < 0,
+    // dx <= floor(w_i / (-a_i S)); for a_i = 0, the whole row is in or out. So each
+    // sloped edge bounds the span by q = floor(w_i / |a_i S|), kept exactly as a quotient
+    // and a remainder 0 <= r < |a_i S| that step with the row (w_i grows by b_i S) like
+    // Bresenham's line: no division per row.
+    std::int64_t divisor[3], q[3], r[3], dq[3], dr[3];
+    for (int i = 0; i < 3; ++i) {
+        divisor[i] = a[i] == 0 ? 1 : (a[i] > 0 ? a[i] : -a[i]) * kSubpixel;
+        q[i] = a[i] == 0 ? row_w[i] : floor_div(row_w[i], divisor[i]);
+        r[i] = row_w[i] - q[i] * divisor[i];
+        dq[i] = dr[i] = 0;
+        if (y1 > y0) {  // the row step, only for triangles with more rows than one here
+            dq[i] = a[i] == 0 ? b[i] * kSubpixel : floor_div(b[i] * kSubpixel, divisor[i]);
+            dr[i] = b[i] * kSubpixel - dq[i] * divisor[i];
         }
     }
+    for (int y = y0; y <= y1; ++y) {
+        std::int64_t lo = 0, hi = columns;
+        for (int i = 0; i < 3; ++i) {
+            if (a[i] > 0) lo = std::max(lo, -q[i]);
+            else if (a[i] < 0) hi = std::min(hi, q[i]);
+            else if (q[i] < 0) hi = -1;  // a horizontal edge: q is w itself
+        }
+        if (lo <= hi) emit(y, lo, hi);
+        for (int i = 0; i < 3; ++i) {
+            row_w[i] += b[i] * kSubpixel;
+            q[i] += dq[i];
+            r[i] += dr[i];
+            // Carry when r >= divisor, without a branch (it would be taken at random): the
+            // mask is all ones then, else 0. A horizontal edge has r = dr = 0 < divisor = 1.
+            const std::int64_t carry = ~((r[i] - divisor[i]) >> 63);
+            q[i] -= carry;
+            r[i] -= divisor[i] & carry;
+        }
+    }
+}
+
+// A covered pixel centre and its screen-space barycentrics and 1/w, as the span
+// holding it gives them.
+struct Coverage {
+    int x, y;
+    float l0, l1, l2;  // sum to 1
+    float inv_w;
+};
+
+// rasterize_spans one pixel at a time: fragment(Coverage) for each covered pixel
+// centre of rows [row_begin, row_end), row by row, left to right.
+template <class Fragment>
+void rasterize(const ScreenTriangle& t, int row_begin, int row_end, Fragment&& fragment) {
+    rasterize_spans(t, row_begin, row_end, [&](const Span& s) {
+        for (int i = 0; i < s.count; ++i) {
+            const float l1 = s.l1_at(i), l2 = s.l2_at(i);
+            fragment(Coverage{s.x + i, s.y, 1.0f - l1 - l2, l1, l2, s.inv_w_at(i)});
+        }
+    });
 }
 
 }  // namespace shadelab

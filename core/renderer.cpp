@@ -64,9 +64,9 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     const std::size_t workers = pool_ ? pool_->size() : 1;
     scratch_.resize(workers);
     for (BandScratch& s : scratch_) {
-        s.primitive.resize(std::size_t(kBandRows) * width);
-        s.l1.resize(s.primitive.size());
-        s.l2.resize(s.primitive.size());
+        s.stride = std::size_t(kBandRows) * width + kSpanLanes;
+        s.depth.resize(s.stride);
+        s.varying.resize(kMaxVaryings * s.stride);
     }
 
     // Vertex stage: each vertex projected and snapped to pixels once, and Gouraud's lighting at each vertex.
@@ -148,13 +148,13 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
 
 void Renderer::setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& mesh,
                               const RenderSettings& settings) const {
+    const std::uint32_t* vertex = &mesh.indices[3 * t.source];
     if (settings.shading == Shading::flat) {
-        v.base[0] = face_radiance_[t.source];
-        v.d1[0] = v.d2[0] = glm::vec3(0.0f);
+        const glm::vec3 face = face_radiance_[t.source];
+        for (int c = 0; c < 3; ++c) v.base[c] = face[c], v.d1[c] = v.d2[c] = 0.0f;
         return;
     }
     const int attributes = settings.shading == Shading::phong ? 2 : 1;
-    const std::uint32_t* vertex = &mesh.indices[3 * t.source];
     for (int a = 0; a < attributes; ++a) {
         const std::vector<glm::vec3>& values =
             settings.shading == Shading::gouraud ? vertex_radiance_ : a == 0 ? mesh.positions : mesh.normals;
@@ -164,95 +164,146 @@ void Renderer::setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& 
             at[k] = b.x * values[vertex[0]] + b.y * values[vertex[1]] + b.z * values[vertex[2]];
             if (settings.perspective_correct) at[k] *= t.inv_w[k];
         }
-        v.base[a] = at[0];
-        v.d1[a] = at[1] - at[0];
-        v.d2[a] = at[2] - at[0];
+        for (int c = 0; c < 3; ++c) {
+            v.base[3 * a + c] = at[0][c];
+            v.d1[3 * a + c] = at[1][c] - at[0][c];
+            v.d2[3 * a + c] = at[2][c] - at[0][c];
+        }
     }
 }
 
+namespace {
+
+// The visibility pass's work on one span: the z-test at each pixel, and where the
+// triangle is nearer, its depth and its varyings: three, or with kNormal six, of which
+// 3..5 are a normal, replaced by `fallback_normal` where it vanishes. kLanes pixels at a
+// time, each lane a pixel: the compiler's vectoriser makes the lanes one masked vector
+// operation (spans of the default sphere at 512^2 are about 5 pixels long).
+template <bool kNormal, int kLanes>
+[[gnu::always_inline]] inline void draw_span(const Span& span, const float* base, const float* d1, const float* d2,
+                                             glm::vec3 fallback_normal, float* depth, float* varying,
+                                             std::size_t stride, std::size_t row) {
+    // Each varying's plane and output array in locals, so that the vectoriser sees
+    // invariants and six separate streams.
+    const float b0 = base[0], b1 = base[1], b2 = base[2], b3 = base[3], b4 = base[4], b5 = base[5];
+    const float e0 = d1[0], e1 = d1[1], e2 = d1[2], e3 = d1[3], e4 = d1[4], e5 = d1[5];
+    const float f0 = d2[0], f1 = d2[1], f2 = d2[2], f3 = d2[3], f4 = d2[4], f5 = d2[5];
+    float* const o0 = varying + row;
+    float* const o1 = o0 + stride;
+    float* const o2 = o1 + stride;
+    float* const o3 = o2 + stride;
+    float* const o4 = o3 + stride;
+    float* const o5 = o4 + stride;
+    float* const z = depth + row;
+    for (int c = 0; c < span.count; c += kLanes) {
+        const int inside = span.count - c;
+#pragma omp simd
+        for (int i = c; i < c + kLanes; ++i) {
+            // 1/w is linear in screen space: it is both the depth and the perspective weight.
+            const float inv_w = span.inv_w_at(i);
+            if ((i - c < inside) & (inv_w > z[i])) {
+                z[i] = inv_w;
+                const float l1 = span.l1_at(i), l2 = span.l2_at(i);
+                o0[i] = b0 + l1 * e0 + l2 * f0;
+                o1[i] = b1 + l1 * e1 + l2 * f1;
+                o2[i] = b2 + l1 * e2 + l2 * f2;
+                if constexpr (kNormal) {
+                    const float nx = b3 + l1 * e3 + l2 * f3;
+                    const float ny = b4 + l1 * e4 + l2 * f4;
+                    const float nz = b5 + l1 * e5 + l2 * f5;
+                    const float n2 = nx * nx + ny * ny + nz * nz;
+                    const bool vanished = !(n2 > 0.0f && n2 <= FLT_MAX);  // the normals cancelled out
+                    o3[i] = vanished ? fallback_normal.x : nx;
+                    o4[i] = vanished ? fallback_normal.y : ny;
+                    o5[i] = vanished ? fallback_normal.z : nz;
+                }
+            }
+        }
+    }
+}
+
+}  // namespace
+
 SHADELAB_MULTIVERSIONED
-void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings,
-                         BandScratch& s) {
+void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& s) {
     const int width = radiance_.width;
     const std::size_t first = std::size_t(row_begin) * width;
     const std::size_t pixels = std::size_t(row_end - row_begin) * width;
-    float* const depth = depth_.data() + first;
+    const std::size_t stride = s.stride;
+    float* const depth = s.depth.data();
+    float* const varying = s.varying.data();
     std::fill(depth, depth + pixels, 0.0f);
-    std::fill(s.primitive.begin(), s.primitive.begin() + pixels, nullptr);
 
-    // Visibility pass: the z-buffer, and the winning triangle and barycentrics of each
-    // pixel, over the band's triangles in mesh order.
+    // Visibility pass: the z-buffer, and the nearest triangle's varyings at each pixel,
+    // over the band's triangles in mesh order.
+    const bool phong = settings.shading == Shading::phong;
     const std::size_t band = std::size_t(row_begin / kBandRows);
     for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
         for (const Primitive* primitive : chunks_[chunk].bins[band]) {
-            const ScreenTriangle& t = primitive->triangle;
-            rasterize(t, row_begin, row_end, [&](const Coverage& c) {
-                // 1/w is linear in screen space: it is both the depth and the perspective weight.
-                const float inv_w = c.l0 * t.inv_w[0] + c.l1 * t.inv_w[1] + c.l2 * t.inv_w[2];
-                const std::size_t k = std::size_t(c.y - row_begin) * width + c.x;
-                if (!(inv_w > depth[k])) return;
-                depth[k] = inv_w;
-                s.primitive[k] = primitive;
-                s.l1[k] = c.l1;
-                s.l2[k] = c.l2;
+            const Varyings& v = primitive->varyings;
+            rasterize_spans(primitive->triangle, row_begin, row_end, [&](const Span& span) {
+                const std::size_t row = std::size_t(span.y - row_begin) * width + span.x;
+                if (phong) {
+                    // Where the interpolated normals cancel out: the first vertex's.
+                    const glm::vec3 fallback_normal = mesh.normals[mesh.indices[3 * primitive->triangle.source]];
+                    draw_span<true, kSpanLanes>(span, v.base, v.d1, v.d2, fallback_normal, depth, varying, stride, row);
+                } else {
+                    draw_span<false, kSpanLanes>(span, v.base, v.d1, v.d2, glm::vec3(0.0f), depth, varying, stride, row);
+                }
             });
         }
     }
+    std::copy(depth, depth + pixels, depth_.data() + first);
 
-    // Shading pass: the shading model once at each visible pixel. The varyings at a
-    // pixel are their plane in screen space, divided by 1/w if perspective-correct.
+    // Shading pass: the shading model once at each visible pixel, from its varyings,
+    // divided by 1/w where they are perspective-correct planes.
     const glm::vec3 background(settings.background);
     glm::vec3* const out = radiance_.pixels.data() + first;
-    const Primitive* const* const winner = s.primitive.data();
-    const float* const l1s = s.l1.data();
-    const float* const l2s = s.l2.data();
-    const bool perspective = settings.perspective_correct;
-    if (settings.shading != Shading::phong) {
-        const bool flat = settings.shading == Shading::flat;
+    const float* const v0 = varying;
+    const float* const v1 = varying + stride;
+    const float* const v2 = varying + 2 * stride;
+    if (!phong) {
+        // flat: the face's radiance; Gouraud: the interpolated vertex radiance.
+        const bool divide = settings.perspective_correct && settings.shading == Shading::gouraud;
         for (std::size_t k = 0; k < pixels; ++k) {
-            const Primitive* primitive = winner[k];
-            if (!primitive) {
-                out[k] = background;
-                continue;
-            }
-            const Varyings& v = primitive->varyings;
-            // flat: the face's radiance; Gouraud: the interpolated vertex radiance.
-            out[k] = flat ? v.base[0] : (v.base[0] + l1s[k] * v.d1[0] + l2s[k] * v.d2[0]) * (perspective ? 1.0f / depth[k] : 1.0f);
+            const float scale = divide ? 1.0f / depth[k] : 1.0f;
+            out[k] = depth[k] > 0.0f ? glm::vec3(v0[k], v1[k], v2[k]) * scale : background;
         }
         return;
     }
     // Phong shading: the interpolated position and normal (renormalised in the batch), and
-    // the full equation per pixel, in batches. The normal's scale does not matter, so it
-    // skips the division by 1/w.
+    // the full equation per pixel, in batches filled from each row's runs of covered
+    // pixels. The normal's scale does not matter, so it skips the division by 1/w.
+    const float* const v3 = varying + 3 * stride;
+    const float* const v4 = varying + 4 * stride;
+    const float* const v5 = varying + 5 * stride;
+    const bool perspective = settings.perspective_correct;
     ShadingBatch& batch = s.batch;
-    int count = 0;
-    for (std::size_t k = 0; k < pixels; ++k) {
-        const Primitive* primitive = winner[k];
-        if (!primitive) {
-            out[k] = background;
+    batch.count = 0;
+    for (std::size_t k = 0; k < pixels;) {
+        if (!(depth[k] > 0.0f)) {
+            out[k++] = background;
             continue;
         }
-        const Varyings& v = primitive->varyings;
-        const float l1 = l1s[k], l2 = l2s[k];
-        const float to_world = perspective ? 1.0f / depth[k] : 1.0f;
-        batch.px[count] = (v.base[0].x + l1 * v.d1[0].x + l2 * v.d2[0].x) * to_world;
-        batch.py[count] = (v.base[0].y + l1 * v.d1[0].y + l2 * v.d2[0].y) * to_world;
-        batch.pz[count] = (v.base[0].z + l1 * v.d1[0].z + l2 * v.d2[0].z) * to_world;
-        glm::vec3 n(v.base[1].x + l1 * v.d1[1].x + l2 * v.d2[1].x, v.base[1].y + l1 * v.d1[1].y + l2 * v.d2[1].y,
-                    v.base[1].z + l1 * v.d1[1].z + l2 * v.d2[1].z);
-        const float n2 = glm::dot(n, n);
-        if (!(n2 > 0.0f && n2 <= FLT_MAX)) n = mesh.normals[mesh.indices[3 * primitive->triangle.source]];  // normals cancelled out
-        batch.nx[count] = n.x;
-        batch.ny[count] = n.y;
-        batch.nz[count] = n.z;
-        s.batch_pixel[count] = static_cast<std::uint32_t>(first + k);
-        if (++count == ShadingBatch::kCapacity) {
-            batch.count = count;
-            flush_batch(s);
-            count = 0;
+        // A run of covered pixels [k, end), at most what the batch has room for.
+        std::size_t end = k + 1;
+        const std::size_t room = k + std::size_t(ShadingBatch::kCapacity - batch.count);
+        while (end < pixels && end < room && depth[end] > 0.0f) ++end;
+        const int n = static_cast<int>(end - k), at = batch.count;
+        for (int i = 0; i < n; ++i) {
+            const float to_world = perspective ? 1.0f / depth[k + i] : 1.0f;
+            batch.px[at + i] = v0[k + i] * to_world;
+            batch.py[at + i] = v1[k + i] * to_world;
+            batch.pz[at + i] = v2[k + i] * to_world;
+            batch.nx[at + i] = v3[k + i];
+            batch.ny[at + i] = v4[k + i];
+            batch.nz[at + i] = v5[k + i];
+            s.batch_pixel[at + i] = static_cast<std::uint32_t>(first + k + i);
         }
+        batch.count += n;
+        k = end;
+        if (batch.count == ShadingBatch::kCapacity) flush_batch(s);
     }
-    batch.count = count;
     flush_batch(s);
 }
 

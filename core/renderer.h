@@ -43,23 +43,29 @@ public:
     Image take_image() { return std::exchange(radiance_, Image()); }
 
 private:
-    // What the shading pass interpolates over one screen triangle, as planes in the
-    // screen-space barycentrics l1, l2: value = base + l1 d1 + l2 d2, each already
-    // multiplied by 1/w when interpolation is perspective-correct (then divided by
-    // the pixel's 1/w). Phong: [0] the position P, [1] the normal N; Gouraud: [0]
-    // the radiance; flat: [0] the face's radiance, d1 = d2 = 0.
+    // What a triangle interpolates, as planes in the screen-space barycentrics l1, l2:
+    // value = base + l1 d1 + l2 d2, each already multiplied by 1/w when interpolation
+    // is perspective-correct (the shading pass divides by the pixel's 1/w). Phong: the
+    // position P then the normal N; Gouraud: the radiance; flat: the face's radiance,
+    // d1 = d2 = 0.
+    static constexpr int kMaxVaryings = 6;
     struct Varyings {
-        glm::vec3 base[2], d1[2], d2[2];
+        float base[kMaxVaryings], d1[kMaxVaryings], d2[kMaxVaryings];
     };
     struct Primitive {
         ScreenTriangle triangle;
         Varyings varyings;
     };
-    // One worker's scratch for the band it is drawing: the winning triangle and
-    // its barycentrics per pixel of the band, and the Phong shading batch.
+    // One worker's scratch for the band it is drawing: per pixel of the band, the depth
+    // (0: no surface) and the winning triangle's varyings there, one array per varying;
+    // and the Phong shading batch, with the band pixel of each of its points. The
+    // per-pixel arrays have kSpanLanes floats of slack past the band, so that a span's
+    // last group of lanes may read past its end (it writes only the lanes inside).
+    static constexpr int kSpanLanes = 8;
     struct BandScratch {
-        std::vector<const Primitive*> primitive;  // nullptr: no surface
-        std::vector<float> l1, l2;
+        std::size_t stride = 0;     // floats per array
+        std::vector<float> depth;
+        std::vector<float> varying; // kMaxVaryings arrays of `stride` floats
         ShadingBatch batch;
         std::uint32_t batch_pixel[ShadingBatch::kCapacity];
     };
