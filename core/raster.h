@@ -95,69 +95,69 @@ template <class SpanFn>
         const bool top_left = a[i] > 0 || (a[i] == 0 && b[i] > 0);
         row_w[i] = a[i] * (px0 - t.x[j]) + b[i] * (py0 - t.y[j]) - (top_left ? 0 : 1);
     }
+    // Pixel x_min + dx of a row is inside edge i when w_i + a_i S dx >= 0 (S = kSubpixel):
+    // for a_i > 0, dx >= ceil(-w_i / (a_i S)) = -floor(w_i / (a_i S)); for a_i < 0,
+    // dx <= floor(w_i / (-a_i S)); for a_i = 0, the whole row is in or out. So each
+    // sloped edge bounds the span by q = floor(w_i / |a_i S|), kept exactly as a quotient
+    // and a remainder 0 <= r < |a_i S| that step with the row (w_i grows by b_i S) like
+    // Bresenham's line: no division per row. A box one pixel wide (most triangles of a
+    // dense mesh) needs no division at all: its pixel is inside when all three w_i >= 0.
+    const int columns = t.x_max - t.x_min;
+    std::int64_t divisor[3] = {1, 1, 1}, q[3] = {}, r[3] = {}, dq[3] = {}, dr[3] = {};
+    if (columns > 0) {
+        for (int i = 0; i < 3; ++i) {
+            divisor[i] = a[i] == 0 ? 1 : (a[i] > 0 ? a[i] : -a[i]) * kSubpixel;
+            q[i] = a[i] == 0 ? row_w[i] : floor_div(row_w[i], divisor[i]);
+            r[i] = row_w[i] - q[i] * divisor[i];
+            if (y1 > y0) {  // the row step, only for triangles with more rows than one here
+                dq[i] = a[i] == 0 ? b[i] * kSubpixel : floor_div(b[i] * kSubpixel, divisor[i]);
+                dr[i] = b[i] * kSubpixel - dq[i] * divisor[i];
+            }
+        }
+    }
     // The planes: l1 = w1 / area, l2 = w2 / area, and 1/w = l0 w0' + l1 w1' + l2 w2'
     // (w' the vertices' 1/w), with area twice the triangle's area (edge 0 at vertex 0).
     // Set up at the first span: most triangles of a dense mesh cover no pixel centre.
     Span s{};
     float inv = 0.0f, dinv_w1 = 0.0f, dinv_w2 = 0.0f;
     bool planes = false;
-    const auto emit = [&](int y, std::int64_t lo, std::int64_t hi) {
-        if (!planes) {
-            const double area = static_cast<double>(a[0]) * (t.x[0] - t.x[1]) + static_cast<double>(b[0]) * (t.y[0] - t.y[1]);
-            inv = static_cast<float>(1.0 / area);
-            dinv_w1 = t.inv_w[1] - t.inv_w[0], dinv_w2 = t.inv_w[2] - t.inv_w[0];
-            s.dl1 = static_cast<float>(a[1] * kSubpixel) * inv;
-            s.dl2 = static_cast<float>(a[2] * kSubpixel) * inv;
-            s.dinv_w = s.dl1 * dinv_w1 + s.dl2 * dinv_w2;
-            planes = true;
-        }
-        s.y = y;
-        s.x = t.x_min + static_cast<int>(lo);
-        s.count = static_cast<int>(hi - lo + 1);
-        // At the first covered pixel, from the exact edge functions there.
-        s.l1 = static_cast<float>(row_w[1] + a[1] * kSubpixel * lo) * inv;
-        s.l2 = static_cast<float>(row_w[2] + a[2] * kSubpixel * lo) * inv;
-        s.inv_w = t.inv_w[0] + s.l1 * dinv_w1 + s.l2 * dinv_w2;
-        span(static_cast<const Span&>(s));
-    };
-    const int columns = t.x_max - t.x_min;
-    if (columns == 0) {
-        // One pixel centre per row (most triangles of a dense mesh): inside all three edges or not.
-        for (int y = y0; y <= y1; ++y, row_w[0] += b[0] * kSubpixel, row_w[1] += b[1] * kSubpixel, row_w[2] += b[2] * kSubpixel)
-            if ((row_w[0] >= 0) & (row_w[1] >= 0) & (row_w[2] >= 0)) emit(y, 0, 0);
-        return;
-    }
-    // Pixel x_min + dx of a row is inside edge i when w_i + a_i S dx >= 0 (S = kSubpixel):
-    // for a_i > 0, dx >= ceil(-w_i / (a_i S)) = -floor(w_i / (a_i S)); for a_i < 0,
-    // dx <= floor(w_i / (-a_i S)); for a_i = 0, the whole row is in or out. So each
-    // sloped edge bounds the span by q = floor(w_i / |a_i S|), kept exactly as a quotient
-    // and a remainder 0 <= r < |a_i S| that step with the row (w_i grows by b_i S) like
-    // Bresenham's line: no division per row.
-    std::int64_t divisor[3], q[3], r[3], dq[3], dr[3];
-    for (int i = 0; i < 3; ++i) {
-        divisor[i] = a[i] == 0 ? 1 : (a[i] > 0 ? a[i] : -a[i]) * kSubpixel;
-        q[i] = a[i] == 0 ? row_w[i] : floor_div(row_w[i], divisor[i]);
-        r[i] = row_w[i] - q[i] * divisor[i];
-        dq[i] = dr[i] = 0;
-        if (y1 > y0) {  // the row step, only for triangles with more rows than one here
-            dq[i] = a[i] == 0 ? b[i] * kSubpixel : floor_div(b[i] * kSubpixel, divisor[i]);
-            dr[i] = b[i] * kSubpixel - dq[i] * divisor[i];
-        }
-    }
     for (int y = y0; y <= y1; ++y) {
         std::int64_t lo = 0, hi = columns;
-        for (int i = 0; i < 3; ++i) {
-            if (a[i] > 0) lo = std::max(lo, -q[i]);
-            else if (a[i] < 0) hi = std::min(hi, q[i]);
-            else if (q[i] < 0) hi = -1;  // a horizontal edge: q is w itself
+        if (columns == 0) {
+            if ((row_w[0] < 0) | (row_w[1] < 0) | (row_w[2] < 0)) hi = -1;
+        } else {
+            for (int i = 0; i < 3; ++i) {
+                if (a[i] > 0) lo = std::max(lo, -q[i]);
+                else if (a[i] < 0) hi = std::min(hi, q[i]);
+                else if (q[i] < 0) hi = -1;  // a horizontal edge: q is w itself
+            }
         }
-        if (lo <= hi) emit(y, lo, hi);
+        if (lo <= hi) {
+            if (!planes) {
+                const double area = static_cast<double>(a[0]) * (t.x[0] - t.x[1]) + static_cast<double>(b[0]) * (t.y[0] - t.y[1]);
+                inv = static_cast<float>(1.0 / area);
+                dinv_w1 = t.inv_w[1] - t.inv_w[0], dinv_w2 = t.inv_w[2] - t.inv_w[0];
+                s.dl1 = static_cast<float>(a[1] * kSubpixel) * inv;
+                s.dl2 = static_cast<float>(a[2] * kSubpixel) * inv;
+                s.dinv_w = s.dl1 * dinv_w1 + s.dl2 * dinv_w2;
+                planes = true;
+            }
+            s.y = y;
+            s.x = t.x_min + static_cast<int>(lo);
+            s.count = static_cast<int>(hi - lo + 1);
+            // At the first covered pixel, from the exact edge functions there.
+            s.l1 = static_cast<float>(row_w[1] + a[1] * kSubpixel * lo) * inv;
+            s.l2 = static_cast<float>(row_w[2] + a[2] * kSubpixel * lo) * inv;
+            s.inv_w = t.inv_w[0] + s.l1 * dinv_w1 + s.l2 * dinv_w2;
+            span(static_cast<const Span&>(s));
+        }
         for (int i = 0; i < 3; ++i) {
             row_w[i] += b[i] * kSubpixel;
             q[i] += dq[i];
             r[i] += dr[i];
             // Carry when r >= divisor, without a branch (it would be taken at random): the
-            // mask is all ones then, else 0. A horizontal edge has r = dr = 0 < divisor = 1.
+            // mask is all ones then, else 0. A horizontal edge, or a one-column box, has
+            // r = dr = 0 < divisor = 1.
             const std::int64_t carry = ~((r[i] - divisor[i]) >> 63);
             q[i] -= carry;
             r[i] -= divisor[i] & carry;

@@ -101,38 +101,33 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     chunk_count_ = triangle_chunks;
     if (settings.shading == Shading::flat) face_radiance_.resize(triangle_count);
     parallel(pool_, triangle_chunks, [&](std::size_t chunk) {
-        std::vector<ScreenTriangle>& pieces = chunks_[chunk].pieces;
-        std::vector<Primitive>& out = chunks_[chunk].primitives;
+        std::vector<ScreenTriangle>& out = chunks_[chunk].triangles;
         out.clear();
         const std::size_t end = std::min(triangle_count, (chunk + 1) * triangle_grain);
         for (std::size_t t = chunk * triangle_grain; t < end; ++t) {
             const std::uint32_t* index = &mesh.indices[3 * t];
             const ScreenVertex screen[3] = {screen_[index[0]], screen_[index[1]], screen_[index[2]]};
-            pieces.clear();
+            const std::size_t before = out.size();
             if (screen[0].projected && screen[1].projected && screen[2].projected) {
-                setup_projected_triangle(screen, static_cast<std::uint32_t>(t), width, height, pieces);
+                setup_projected_triangle(screen, static_cast<std::uint32_t>(t), width, height, out);
             } else {
                 // The few triangles the clipper needs: their clip-space vertices again.
                 const glm::vec4 clip[3] = {projection.to_clip(mesh.positions[index[0]]), projection.to_clip(mesh.positions[index[1]]),
                                            projection.to_clip(mesh.positions[index[2]])};
-                setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, pieces);
+                setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, out);
             }
-            if (pieces.empty()) continue;
+            if (out.size() == before) continue;
             if (settings.shading == Shading::flat) {
                 const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
                 const glm::vec3 face_normal = unit_or(glm::cross(b - a, c - a), mesh.normals[index[0]]);
                 face_radiance_[t] = illuminate(ctx_, (a + b + c) / 3.0f, face_normal);
             }
-            for (const ScreenTriangle& piece : pieces) {
-                out.push_back({piece, {}});
-                setup_varyings(piece, out.back().varyings, mesh, settings);
-            }
         }
-        std::vector<std::vector<const Primitive*>>& bins = chunks_[chunk].bins;
+        std::vector<std::vector<const ScreenTriangle*>>& bins = chunks_[chunk].bins;
         if (bins.size() < band_count) bins.resize(band_count);
         for (std::size_t b = 0; b < band_count; ++b) bins[b].clear();
-        for (const Primitive& p : out)
-            for (int b = p.triangle.y_min / kBandRows; b <= p.triangle.y_max / kBandRows; ++b) bins[b].push_back(&p);
+        for (const ScreenTriangle& t : out)
+            for (int b = t.y_min / kBandRows; b <= t.y_max / kBandRows; ++b) bins[b].push_back(&t);
     });
 
     // Raster stage: each worker draws bands until none is left.
@@ -224,6 +219,31 @@ template <bool kNormal, int kLanes>
 
 }  // namespace
 
+template <bool kPhong>
+[[gnu::always_inline]] inline void Renderer::visibility_pass(int row_begin, int row_end, const Mesh& mesh,
+                                                             const RenderSettings& settings, BandScratch& s) const {
+    const int width = radiance_.width;
+    const std::size_t band = std::size_t(row_begin / kBandRows);
+    for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
+        for (const ScreenTriangle* triangle : chunks_[chunk].bins[band]) {
+            Varyings v;
+            bool ready = false;
+            glm::vec3 fallback_normal(0.0f);
+            rasterize_spans(*triangle, row_begin, row_end, [&](const Span& span) {
+                if (!ready) {
+                    setup_varyings(*triangle, v, mesh, settings);
+                    // Phong, where the interpolated normals cancel out: the first vertex's normal.
+                    if (kPhong) fallback_normal = mesh.normals[mesh.indices[3 * triangle->source]];
+                    ready = true;
+                }
+                const std::size_t row = std::size_t(span.y - row_begin) * width + span.x;
+                draw_span<kPhong, kSpanLanes>(span, v.base, v.d1, v.d2, fallback_normal, s.depth.data(), s.varying.data(),
+                                              s.stride, row);
+            });
+        }
+    }
+}
+
 SHADELAB_MULTIVERSIONED
 void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& s) {
     const int width = radiance_.width;
@@ -237,22 +257,10 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
     // Visibility pass: the z-buffer, and the nearest triangle's varyings at each pixel,
     // over the band's triangles in mesh order.
     const bool phong = settings.shading == Shading::phong;
-    const std::size_t band = std::size_t(row_begin / kBandRows);
-    for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
-        for (const Primitive* primitive : chunks_[chunk].bins[band]) {
-            const Varyings& v = primitive->varyings;
-            rasterize_spans(primitive->triangle, row_begin, row_end, [&](const Span& span) {
-                const std::size_t row = std::size_t(span.y - row_begin) * width + span.x;
-                if (phong) {
-                    // Where the interpolated normals cancel out: the first vertex's.
-                    const glm::vec3 fallback_normal = mesh.normals[mesh.indices[3 * primitive->triangle.source]];
-                    draw_span<true, kSpanLanes>(span, v.base, v.d1, v.d2, fallback_normal, depth, varying, stride, row);
-                } else {
-                    draw_span<false, kSpanLanes>(span, v.base, v.d1, v.d2, glm::vec3(0.0f), depth, varying, stride, row);
-                }
-            });
-        }
-    }
+    if (phong)
+        visibility_pass<true>(row_begin, row_end, mesh, settings, s);
+    else
+        visibility_pass<false>(row_begin, row_end, mesh, settings, s);
     std::copy(depth, depth + pixels, depth_.data() + first);
 
     // Shading pass: the shading model once at each visible pixel, from its varyings,

@@ -52,10 +52,6 @@ private:
     struct Varyings {
         float base[kMaxVaryings], d1[kMaxVaryings], d2[kMaxVaryings];
     };
-    struct Primitive {
-        ScreenTriangle triangle;
-        Varyings varyings;
-    };
     // One worker's scratch for the band it is drawing: per pixel of the band, the depth
     // (0: no surface) and the winning triangle's varyings there, one array per varying;
     // and the Phong shading batch, with the band pixel of each of its points. The
@@ -70,6 +66,10 @@ private:
         std::uint32_t batch_pixel[ShadingBatch::kCapacity];
     };
     void setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& mesh, const RenderSettings& settings) const;
+    // The z-buffer and the nearest triangle's varyings of one band (kPhong: P and N, else
+    // the radiance); part of draw_band, inlined into each of its instruction sets.
+    template <bool kPhong>
+    void visibility_pass(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& s) const;
     // Compiled for three instruction sets, chosen at run time (core/multiversion.h): with
     // FMA and wider registers the per-pixel gather and the span rasteriser take fewer
     // instructions (about 4 % of a 512^2 frame).
@@ -84,11 +84,12 @@ private:
     std::vector<ScreenVertex> screen_;       // per vertex, projected once for all its triangles
     std::vector<glm::vec3> vertex_radiance_; // per vertex, Gouraud
     std::vector<glm::vec3> face_radiance_;   // per triangle, flat
-    // What the primitive stage makes of one chunk of the mesh's triangles.
+    // What the primitive stage makes of one chunk of the mesh's triangles. A triangle's
+    // varyings are set up in the visibility pass, when it first covers a pixel of a band:
+    // most triangles of a dense mesh cover none, and the screen triangles stay small.
     struct Chunk {
-        std::vector<ScreenTriangle> pieces;                // setup_triangle's output for one triangle
-        std::vector<Primitive> primitives;                 // in mesh order
-        std::vector<std::vector<const Primitive*>> bins;   // per band of rows, in mesh order
+        std::vector<ScreenTriangle> triangles;                  // in mesh order
+        std::vector<std::vector<const ScreenTriangle*>> bins;   // per band of rows, in mesh order
     };
     std::vector<Chunk> chunks_;
     std::size_t chunk_count_ = 0;  // chunks in use this frame
