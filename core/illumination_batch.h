@@ -16,7 +16,7 @@
 namespace shadelab {
 
 struct ShadingBatch {
-    static constexpr int kCapacity = 64;
+    static constexpr int kCapacity = 256;
     int count = 0;  // points in use, at most kCapacity
     // Inputs: the shaded point P, and its normal N: any non-zero finite vector, renormalised here.
     alignas(64) float px[kCapacity], py[kCapacity], pz[kCapacity];

@@ -288,29 +288,31 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
     const bool perspective = settings.perspective_correct;
     ShadingBatch& batch = s.batch;
     batch.count = 0;
+    s.run_count = 0;
     for (std::size_t k = 0; k < pixels;) {
-        if (!(depth[k] > 0.0f)) {
-            out[k++] = background;
-            continue;
+        // A run of background pixels, then a run of covered ones [k, end).
+        std::size_t end = k;
+        while (end < pixels && !(depth[end] > 0.0f)) ++end;
+        std::fill(out + k, out + end, background);
+        for (k = end; end < pixels && depth[end] > 0.0f;) ++end;
+        // Into the batch, in pieces of what it has room for.
+        while (k < end) {
+            const int at = batch.count;
+            const int n = static_cast<int>(std::min<std::size_t>(end - k, std::size_t(ShadingBatch::kCapacity - at)));
+            for (int i = 0; i < n; ++i) {
+                const float to_world = perspective ? 1.0f / depth[k + i] : 1.0f;
+                batch.px[at + i] = v0[k + i] * to_world;
+                batch.py[at + i] = v1[k + i] * to_world;
+                batch.pz[at + i] = v2[k + i] * to_world;
+                batch.nx[at + i] = v3[k + i];
+                batch.ny[at + i] = v4[k + i];
+                batch.nz[at + i] = v5[k + i];
+            }
+            s.runs[s.run_count++] = {static_cast<std::uint32_t>(first + k), at, n};
+            batch.count += n;
+            k += std::size_t(n);
+            if (batch.count == ShadingBatch::kCapacity) flush_batch(s);
         }
-        // A run of covered pixels [k, end), at most what the batch has room for.
-        std::size_t end = k + 1;
-        const std::size_t room = k + std::size_t(ShadingBatch::kCapacity - batch.count);
-        while (end < pixels && end < room && depth[end] > 0.0f) ++end;
-        const int n = static_cast<int>(end - k), at = batch.count;
-        for (int i = 0; i < n; ++i) {
-            const float to_world = perspective ? 1.0f / depth[k + i] : 1.0f;
-            batch.px[at + i] = v0[k + i] * to_world;
-            batch.py[at + i] = v1[k + i] * to_world;
-            batch.pz[at + i] = v2[k + i] * to_world;
-            batch.nx[at + i] = v3[k + i];
-            batch.ny[at + i] = v4[k + i];
-            batch.nz[at + i] = v5[k + i];
-            s.batch_pixel[at + i] = static_cast<std::uint32_t>(first + k + i);
-        }
-        batch.count += n;
-        k = end;
-        if (batch.count == ShadingBatch::kCapacity) flush_batch(s);
     }
     flush_batch(s);
 }
@@ -318,8 +320,14 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
 void Renderer::flush_batch(BandScratch& s) {
     if (s.batch.count == 0) return;
     illuminate_batch(ctx_, s.batch);
-    for (int i = 0; i < s.batch.count; ++i) radiance_.pixels[s.batch_pixel[i]] = s.batch.radiance(i);
+    const float *r = s.batch.r, *g = s.batch.g, *b = s.batch.b;
+    for (int run = 0; run < s.run_count; ++run) {
+        const BatchRun& span = s.runs[run];
+        glm::vec3* const out = radiance_.pixels.data() + span.pixel;
+        for (int i = 0; i < span.count; ++i) out[i] = glm::vec3(r[span.at + i], g[span.at + i], b[span.at + i]);
+    }
     s.batch.count = 0;
+    s.run_count = 0;
 }
 
 float largest_channel(const Image& image) {
