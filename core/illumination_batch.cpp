@@ -18,7 +18,7 @@ inline bool has_direction(float len2) { return (len2 > 1e-30f) & (len2 <= FLT_MA
 // Normals are unit, V is the unit direction to the viewer at each point.
 template <bool kPoint, bool kPhong>
 [[gnu::always_inline]] inline void add_light(const ShadingLight& light, float shininess, ShadingBatch& b,
-                                             const float* vx, const float* vy, const float* vz) {
+                                             const float* vx, const float* vy, const float* vz, const float* n_dot_v) {
     // Per-light constants, hoisted out of the point loop.
     const float lpx = light.position.x, lpy = light.position.y, lpz = light.position.z;
     const float dlx = light.to_light.x, dly = light.to_light.y, dlz = light.to_light.z;
@@ -40,21 +40,21 @@ template <bool kPoint, bool kPhong>
             ly = directed ? ty * inv_d : ny;
             lz = directed ? tz * inv_d : nz;
             // f_att = min(1 / (c1 + c2 d + c3 d^2), 1); a zero denominator gives 1.
-            const float denominator = c1 + c2 * d + c3 * d * d;
+            const float denominator = c1 + (c2 + c3 * d) * d;
             f_att = denominator > 1.0f ? 1.0f / denominator : 1.0f;
         }
         const float n_dot_l = nx * lx + ny * ly + nz * lz;
         float spec_cos;
+        // L.V: with N.V (the same for every light) it gives both specular cosines.
+        const float l_dot_v = lx * vx[i] + ly * vy[i] + lz * vz[i];
         if constexpr (kPhong) {
-            // R.V with R = 2 (N.L) N - L
-            const float rx = 2.0f * n_dot_l * nx - lx, ry = 2.0f * n_dot_l * ny - ly, rz = 2.0f * n_dot_l * nz - lz;
-            spec_cos = rx * vx[i] + ry * vy[i] + rz * vz[i];
+            // R.V with R = 2 (N.L) N - L: R.V = 2 (N.L) (N.V) - L.V
+            spec_cos = 2.0f * n_dot_l * n_dot_v[i] - l_dot_v;
         } else {
-            // N.H with H = (L + V) / |L + V|, the zero vector when L = -V
-            const float hx = lx + vx[i], hy = ly + vy[i], hz = lz + vz[i];
-            const float h2 = hx * hx + hy * hy + hz * hz;
-            const float h = std::sqrt(h2);
-            spec_cos = has_direction(h2) ? (nx * hx + ny * hy + nz * hz) / h : 0.0f;
+            // N.H with H = (L + V) / |L + V|, the zero vector when L = -V:
+            // N.H = (N.L + N.V) / |L + V|, and |L + V|^2 = 2 + 2 L.V for unit L and V.
+            const float h2 = 2.0f + 2.0f * l_dot_v;
+            spec_cos = has_direction(h2) ? (n_dot_l + n_dot_v[i]) / std::sqrt(h2) : 0.0f;
         }
         // No diffuse and no specular where N.L <= 0; spec = max(cos, 0)^n.
         const bool lit = n_dot_l > 0.0f;
@@ -69,12 +69,12 @@ template <bool kPoint, bool kPhong>
 
 template <bool kPhong>
 [[gnu::always_inline]] inline void add_lights(const ShadingContext& ctx, ShadingBatch& b, const float* vx,
-                                              const float* vy, const float* vz) {
+                                              const float* vy, const float* vz, const float* n_dot_v) {
     for (const ShadingLight& light : ctx.lights) {
         if (light.type == LightType::point)
-            add_light<true, kPhong>(light, ctx.shininess, b, vx, vy, vz);
+            add_light<true, kPhong>(light, ctx.shininess, b, vx, vy, vz, n_dot_v);
         else
-            add_light<false, kPhong>(light, ctx.shininess, b, vx, vy, vz);
+            add_light<false, kPhong>(light, ctx.shininess, b, vx, vy, vz, n_dot_v);
     }
 }
 
@@ -84,7 +84,7 @@ template <bool kPhong>
 SHADELAB_MULTIVERSIONED
 void illuminate_batch(const ShadingContext& ctx, ShadingBatch& b) {
     constexpr int kCapacity = ShadingBatch::kCapacity;
-    alignas(64) float vx[kCapacity], vy[kCapacity], vz[kCapacity];
+    alignas(64) float vx[kCapacity], vy[kCapacity], vz[kCapacity], n_dot_v[kCapacity];
     const int count = b.count;
     const float ex = ctx.eye.x, ey = ctx.eye.y, ez = ctx.eye.z;
     const float ix = ctx.to_viewer.x, iy = ctx.to_viewer.y, iz = ctx.to_viewer.z;
@@ -104,13 +104,14 @@ void illuminate_batch(const ShadingContext& ctx, ShadingBatch& b) {
         vx[i] = toward_eye ? tx * inv_t : ix;
         vy[i] = toward_eye ? ty * inv_t : iy;
         vz[i] = toward_eye ? tz * inv_t : iz;
+        n_dot_v[i] = b.nx[i] * vx[i] + b.ny[i] * vy[i] + b.nz[i] * vz[i];
         // The ambient term La ka.
         b.r[i] = ar, b.g[i] = ag, b.b[i] = ab;
     }
     if (ctx.specular_model == SpecularModel::phong)
-        add_lights<true>(ctx, b, vx, vy, vz);
+        add_lights<true>(ctx, b, vx, vy, vz, n_dot_v);
     else
-        add_lights<false>(ctx, b, vx, vy, vz);
+        add_lights<false>(ctx, b, vx, vy, vz, n_dot_v);
 }
 
 }  // namespace shadelab

@@ -5,8 +5,12 @@
 // outermost, so that every light's constants are hoisted and the compiler
 // vectorises the point loop (SSE2 by default, AVX2+FMA or AVX-512 chosen at run
 // time by the CPU, see illumination_batch.cpp). The specular power is fast_pow
-// (core/fast_pow.h); everything else is the scalar code's arithmetic, so a batch
-// agrees with illuminate() to about 1e-6 (tests/core/illumination_batch_test.cpp).
+// (core/fast_pow.h), and the specular cosines come from N.V (once per point) and
+// each light's N.L and L.V by the identities R.V = 2 (N.L)(N.V) - L.V and
+// |L + V|^2 = 2 + 2 L.V, rather than from R and H themselves; everything else is the
+// scalar code's arithmetic. A batch agrees with illuminate() within 2e-5 relative,
+// 1.4e-5 at worst over random lights, points and shininess, where a high shininess
+// magnifies the cosines' rounding (tests/core/illumination_batch_test.cpp).
 #pragma once
 
 #include "core/illumination.h"

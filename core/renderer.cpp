@@ -103,6 +103,14 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     parallel(pool_, triangle_chunks, [&](std::size_t chunk) {
         std::vector<ScreenTriangle>& out = chunks_[chunk].triangles;
         out.clear();
+        // Flat shading lights the faces in batches, as Phong does its pixels.
+        ShadingBatch faces;
+        std::uint32_t face_of[ShadingBatch::kCapacity];
+        const auto light_faces = [&] {
+            illuminate_batch(ctx_, faces);
+            for (int i = 0; i < faces.count; ++i) face_radiance_[face_of[i]] = faces.radiance(i);
+            faces.count = 0;
+        };
         const std::size_t end = std::min(triangle_count, (chunk + 1) * triangle_grain);
         for (std::size_t t = chunk * triangle_grain; t < end; ++t) {
             const std::uint32_t* index = &mesh.indices[3 * t];
@@ -120,9 +128,12 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
             if (settings.shading == Shading::flat) {
                 const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
                 const glm::vec3 face_normal = unit_or(glm::cross(b - a, c - a), mesh.normals[index[0]]);
-                face_radiance_[t] = illuminate(ctx_, (a + b + c) / 3.0f, face_normal);
+                face_of[faces.count] = static_cast<std::uint32_t>(t);
+                faces.push((a + b + c) / 3.0f, face_normal);
+                if (faces.count == ShadingBatch::kCapacity) light_faces();
             }
         }
+        if (faces.count > 0) light_faces();
         std::vector<std::vector<const ScreenTriangle*>>& bins = chunks_[chunk].bins;
         if (bins.size() < band_count) bins.resize(band_count);
         for (std::size_t b = 0; b < band_count; ++b) bins[b].clear();
