@@ -23,9 +23,9 @@ class ThreadPool;
 //
 // The frame is cut into bands of rows drawn in parallel. Each band is drawn in
 // two passes: a visibility pass rasterises every triangle into the z-buffer and
-// records which triangle won each pixel, then a shading pass evaluates the
-// shading model once per visible pixel, Phong shading in batches of
-// ShadingBatch::kCapacity pixels (docs/BENCHMARKS.md says why).
+// keeps the nearest triangle's interpolated varyings at each pixel, then a shading
+// pass evaluates the shading model once per visible pixel, Phong shading in
+// batches of ShadingBatch::kCapacity pixels (docs/BENCHMARKS.md says why).
 class Renderer {
 public:
     explicit Renderer(ThreadPool* pool = nullptr) : pool_(pool) {}
@@ -76,9 +76,9 @@ private:
     // the radiance); part of draw_band, inlined into each of its instruction sets.
     template <bool kPhong>
     void visibility_pass(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& s) const;
-    // Compiled for three instruction sets, chosen at run time (core/multiversion.h): with
-    // FMA and wider registers the per-pixel gather and the span rasteriser take fewer
-    // instructions (about 4 % of a 512^2 frame).
+    // Compiled for three instruction sets, chosen at run time (core/multiversion.h): the
+    // visibility pass's span lanes are masked vector operations with AVX2 or AVX-512,
+    // and scalar code in the baseline build.
     SHADELAB_MULTIVERSIONED
     void draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& scratch);
     void flush_batch(BandScratch& scratch);
