@@ -190,10 +190,14 @@ template <bool kNormal, int kLanes>
                                              glm::vec3 fallback_normal, float* depth, float* varying,
                                              std::size_t stride, std::size_t row) {
     // Each varying's plane and output array in locals, so that the vectoriser sees
-    // invariants and six separate streams.
-    const float b0 = base[0], b1 = base[1], b2 = base[2], b3 = base[3], b4 = base[4], b5 = base[5];
-    const float e0 = d1[0], e1 = d1[1], e2 = d1[2], e3 = d1[3], e4 = d1[4], e5 = d1[5];
-    const float f0 = d2[0], f1 = d2[1], f2 = d2[2], f3 = d2[3], f4 = d2[4], f5 = d2[5];
+    // invariants and six separate streams (the normal's only with kNormal: without it,
+    // base[3..5] are not set up).
+    const float b0 = base[0], b1 = base[1], b2 = base[2];
+    const float e0 = d1[0], e1 = d1[1], e2 = d1[2];
+    const float f0 = d2[0], f1 = d2[1], f2 = d2[2];
+    const float b3 = kNormal ? base[3] : 0.0f, b4 = kNormal ? base[4] : 0.0f, b5 = kNormal ? base[5] : 0.0f;
+    const float e3 = kNormal ? d1[3] : 0.0f, e4 = kNormal ? d1[4] : 0.0f, e5 = kNormal ? d1[5] : 0.0f;
+    const float f3 = kNormal ? d2[3] : 0.0f, f4 = kNormal ? d2[4] : 0.0f, f5 = kNormal ? d2[5] : 0.0f;
     float* const o0 = varying + row;
     float* const o1 = o0 + stride;
     float* const o2 = o1 + stride;
