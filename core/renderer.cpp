@@ -64,9 +64,8 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     const std::size_t workers = pool_ ? pool_->size() : 1;
     scratch_.resize(workers);
     for (BandScratch& s : scratch_) {
-        s.stride = std::size_t(kBandRows) * width + kSpanLanes;
-        s.depth.resize(s.stride);
-        s.varying.resize(kMaxVaryings * s.stride);
+        s.depth.resize(std::size_t(kBandRows) * width + kSpanLanes);
+        s.varying.resize(kMaxVaryings * s.depth.size());
     }
 
     // Vertex stage: each vertex projected and snapped to pixels once, and Gouraud's lighting at each vertex.
@@ -253,7 +252,7 @@ template <bool kPhong>
                 }
                 const std::size_t row = std::size_t(span.y - row_begin) * width + span.x;
                 draw_span<kPhong, kSpanLanes>(span, v.base, v.d1, v.d2, fallback_normal, s.depth.data(), s.varying.data(),
-                                              s.stride, row);
+                                              s.depth.size(), row);
             });
         }
     }
@@ -264,7 +263,7 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
     const int width = radiance_.width;
     const std::size_t first = std::size_t(row_begin) * width;
     const std::size_t pixels = std::size_t(row_end - row_begin) * width;
-    const std::size_t stride = s.stride;
+    const std::size_t stride = s.depth.size();  // floats per band array
     float* const depth = s.depth.data();
     float* const varying = s.varying.data();
     std::fill(depth, depth + pixels, 0.0f);
@@ -309,7 +308,8 @@ void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const Ren
         std::size_t end = k;
         while (end < pixels && !(depth[end] > 0.0f)) ++end;
         std::fill(out + k, out + end, background);
-        for (k = end; end < pixels && depth[end] > 0.0f;) ++end;
+        k = end;
+        while (end < pixels && depth[end] > 0.0f) ++end;
         // Into the batch, in pieces of what it has room for.
         while (k < end) {
             const int at = batch.count;
@@ -336,10 +336,10 @@ void Renderer::flush_batch(BandScratch& s) {
     if (s.batch.count == 0) return;
     illuminate_batch(ctx_, s.batch);
     const float *r = s.batch.r, *g = s.batch.g, *b = s.batch.b;
-    for (int run = 0; run < s.run_count; ++run) {
-        const BatchRun& span = s.runs[run];
-        glm::vec3* const out = radiance_.pixels.data() + span.pixel;
-        for (int i = 0; i < span.count; ++i) out[i] = glm::vec3(r[span.at + i], g[span.at + i], b[span.at + i]);
+    for (int j = 0; j < s.run_count; ++j) {
+        const BatchRun& run = s.runs[j];
+        glm::vec3* const out = radiance_.pixels.data() + run.pixel;
+        for (int i = 0; i < run.count; ++i) out[i] = glm::vec3(r[run.at + i], g[run.at + i], b[run.at + i]);
     }
     s.batch.count = 0;
     s.run_count = 0;

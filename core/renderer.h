@@ -52,21 +52,20 @@ private:
     struct Varyings {
         float base[kMaxVaryings], d1[kMaxVaryings], d2[kMaxVaryings];
     };
+    // Batch points [at, at + count) are the image's pixels [pixel, pixel + count).
+    struct BatchRun {
+        std::uint32_t pixel;
+        int at, count;
+    };
     // One worker's scratch for the band it is drawing: per pixel of the band, the depth
     // (0: no surface) and the winning triangle's varyings there, one array per varying;
     // and the Phong shading batch, with the runs of pixels its points came from. The
     // per-pixel arrays have kSpanLanes floats of slack past the band, so that a span's
     // last group of lanes may read past its end (it writes only the lanes inside).
     static constexpr int kSpanLanes = 8;
-    // Batch points [at, at + count) are the image's pixels [pixel, pixel + count).
-    struct BatchRun {
-        std::uint32_t pixel;
-        int at, count;
-    };
     struct BandScratch {
-        std::size_t stride = 0;     // floats per array
         std::vector<float> depth;
-        std::vector<float> varying; // kMaxVaryings arrays of `stride` floats
+        std::vector<float> varying; // kMaxVaryings arrays as long as `depth`
         ShadingBatch batch;
         BatchRun runs[ShadingBatch::kCapacity];  // where the batch's points go in the image
         int run_count = 0;
