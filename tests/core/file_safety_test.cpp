@@ -12,12 +12,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace shadelab {
@@ -55,6 +58,69 @@ Preset big_preset(const std::string& label) {
     return p;
 }
 
+// The child saves in a loop and tells the parent, through a pipe, when each save
+// begins ('b') and ends ('e'). The parent waits for the first 'b' before it
+// kills, so a slow start (fork, sanitizer start-up) cannot push every kill out
+// of the saves, and it spreads the kills over the measured duration of one save.
+// What the test exercises is then counted from the child's own reports, not
+// assumed from the clock.
+class SavingChild {
+public:
+    template <class Save>
+    explicit SavingChild(Save save) {
+        int fds[2];
+        if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+        pid_ = fork();
+        if (pid_ < 0) throw std::runtime_error("fork failed");
+        if (pid_ == 0) {
+            ::close(fds[0]);
+            for (int i = 0;; ++i) {  // until killed
+                report(fds[1], 'b');
+                save(i);
+                report(fds[1], 'e');
+            }
+        }
+        ::close(fds[1]);
+        reports_ = fds[0];
+    }
+    ~SavingChild() {
+        if (pid_ > 0) kill_and_wait();
+        if (reports_ >= 0) ::close(reports_);
+    }
+    SavingChild(const SavingChild&) = delete;
+    SavingChild& operator=(const SavingChild&) = delete;
+
+    // Blocks until the child reports `what`; false if the child died first.
+    bool wait_for(char what) {
+        char c = 0;
+        while (::read(reports_, &c, 1) == 1) {
+            last_ = c;
+            if (c == what) return true;
+        }
+        return false;
+    }
+    // Kills the child and reads what it reported; true when its last report was
+    // the beginning of a save, that is, when the kill landed inside one.
+    bool kill_and_wait() {
+        ::kill(pid_, SIGKILL);
+        int status = 0;
+        waitpid(pid_, &status, 0);
+        pid_ = -1;
+        char buffer[4096];
+        ssize_t n;
+        while ((n = ::read(reports_, buffer, sizeof buffer)) > 0) last_ = buffer[n - 1];
+        return last_ == 'b';
+    }
+
+private:
+    static void report(int fd, char what) {
+        if (::write(fd, &what, 1) != 1) _exit(3);
+    }
+    pid_t pid_ = -1;
+    int reports_ = -1;
+    char last_ = 0;
+};
+
 TEST(FileSafety, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewFile) {
     ScratchDir dir;
     const PresetLibrary library(dir.root / "shipped", dir.root / "user");
@@ -62,21 +128,32 @@ TEST(FileSafety, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewFile) {
     const fs::path path = library.save("victim", a);
     const std::string bytes_a = read_all(path), bytes_b = format_preset(b);
     ASSERT_NE(bytes_a, bytes_b);
+    const auto save_alternately = [&](int i) { library.save("victim", i % 2 ? a : b); };
+
+    // The duration of one save, measured in a child like the ones killed below
+    // (same build, same sanitizers, same machine load).
+    using Clock = std::chrono::steady_clock;
+    Clock::duration save_time{};
+    {
+        constexpr int kTimedSaves = 20;
+        SavingChild child(save_alternately);
+        ASSERT_TRUE(child.wait_for('b'));
+        const Clock::time_point first = Clock::now();
+        for (int i = 0; i < kTimedSaves; ++i) ASSERT_TRUE(child.wait_for('e'));
+        save_time = (Clock::now() - first) / kTimedSaves;
+    }
+    const auto save_us = std::max<std::int64_t>(
+        1, std::chrono::duration_cast<std::chrono::microseconds>(save_time).count());
 
     std::mt19937 random(42);
-    std::uniform_int_distribution<int> delay_us(0, 4000);
-    int saw_a = 0, saw_b = 0;
+    std::uniform_int_distribution<std::int64_t> delay_us(0, save_us);
+    int saw_a = 0, saw_b = 0, mid_save = 0;
     constexpr int kKills = 300;
     for (int round = 0; round < kKills; ++round) {
-        const pid_t child = fork();
-        ASSERT_GE(child, 0);
-        if (child == 0) {
-            for (int i = 0;; ++i) library.save("victim", i % 2 ? a : b);  // until killed
-        }
+        SavingChild child(save_alternately);
+        ASSERT_TRUE(child.wait_for('b')) << "round " << round << ": the child died before saving";
         std::this_thread::sleep_for(std::chrono::microseconds(delay_us(random)));
-        kill(child, SIGKILL);
-        int status = 0;
-        waitpid(child, &status, 0);
+        if (child.kill_and_wait()) ++mid_save;
         const std::string now = read_all(path);
         ASSERT_TRUE(now == bytes_a || now == bytes_b) << "round " << round << ": " << now.size() << " bytes";
         (now == bytes_a ? saw_a : saw_b)++;
@@ -87,13 +164,12 @@ TEST(FileSafety, ASaveKilledAtAnyMomentLeavesTheOldOrTheNewFile) {
         }
     }
     EXPECT_EQ(saw_a + saw_b, kKills);
-    // Kills that landed mid-save leave their hidden temporary files behind; the
+    // A kill between one save's end and the next one's beginning is the only kind
+    // that is not mid-save; the loop leaves nothing else between them.
+    std::cout << "one save: " << save_us << " us, kills: " << kKills << ", mid-save: " << mid_save << "\n";
+    EXPECT_GT(mid_save, kKills / 2);
+    // Kills that landed mid-save may leave hidden temporary files behind; the
     // library lists none of them, and still loads what is there.
-    int interrupted = 0;
-    for (const auto& entry : fs::directory_iterator(library.user_dir()))
-        if (entry.path().filename().string().rfind(".victim.tmp-", 0) == 0) ++interrupted;
-    std::cout << "kills: " << kKills << ", interrupted mid-save: " << interrupted << "\n";
-    EXPECT_GT(interrupted, 0);
     const std::vector<LibraryEntry> entries = library.list();
     ASSERT_EQ(entries.size(), 1u);
     EXPECT_EQ(entries[0].name, "victim");
