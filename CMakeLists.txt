@@ -51,7 +51,7 @@ foreach(_dir IN LISTS _oiio_includes)
 endforeach()
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 find_package(CLI11 CONFIG REQUIRED)
-# MTL parsing (core/mtl_io.cpp); the double build keeps colours at double precision.
+# MTL parsing (core/formats/mtl_io.cpp); the double build keeps colours at double precision.
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(TinyGLTF REQUIRED)  # Debian: TinyGLTF::TinyGLTF, a shared library
 

@@ -12,8 +12,8 @@
 #include "bench/llvmpipe.h"
 #include "bench/scenes.h"
 
-#include "core/renderer.h"
-#include "core/thread_pool.h"
+#include "core/render/renderer.h"
+#include "core/render/thread_pool.h"
 
 #include <benchmark/benchmark.h>
 

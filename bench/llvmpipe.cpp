@@ -5,7 +5,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include "core/camera.h"
+#include "core/model/camera.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -18,7 +18,7 @@ namespace {
 
 constexpr int kMaxLights = 16;
 
-// The seed's equation, as core/illumination.cpp evaluates it (local viewer, Phong specular).
+// The seed's equation, as core/shading/illumination.cpp evaluates it (local viewer, Phong specular).
 constexpr const char* kIlluminate = R"(
 uniform vec3 ambient;            // La ka
 uniform vec3 eye;

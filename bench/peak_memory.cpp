@@ -4,8 +4,8 @@
 // which clamps the image in place once it is moved out of the renderer, as `shadelab render` does.
 #include "bench/scenes.h"
 
-#include "core/renderer.h"
-#include "core/thread_pool.h"
+#include "core/render/renderer.h"
+#include "core/render/thread_pool.h"
 
 #include <sys/resource.h>
 

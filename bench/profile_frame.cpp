@@ -8,8 +8,8 @@
 // frame: on a loaded machine the fastest frame is the steadier figure for comparing builds.
 #include "bench/scenes.h"
 
-#include "core/renderer.h"
-#include "core/thread_pool.h"
+#include "core/render/renderer.h"
+#include "core/render/thread_pool.h"
 
 #include <algorithm>
 #include <chrono>

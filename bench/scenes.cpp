@@ -1,6 +1,7 @@
 #include "bench/scenes.h"
 
-#include "core/preset.h"
+#include "core/formats/mesh_source.h"
+#include "core/formats/preset_io.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 // The benchmark scenes of issue 7, shared by our renderer and the llvmpipe reference.
 #pragma once
 
-#include "core/mesh.h"
-#include "core/model.h"
+#include "core/model/mesh.h"
+#include "core/model/model.h"
 
 #include <memory>
 #include <string>

@@ -1,10 +1,11 @@
 #include "editor/editor.h"
 
-#include "core/atomic_file.h"
-#include "core/image_io.h"
-#include "core/preset.h"
-#include "core/renderer.h"
-#include "editor/export_state.h"
+#include "core/formats/mesh_source.h"
+#include "core/formats/atomic_file.h"
+#include "core/formats/image_io.h"
+#include "core/formats/preset_io.h"
+#include "core/render/renderer.h"
+#include "editor/session/export_state.h"
 #include "ui/theme.h"
 
 #include <GLFW/glfw3.h>
@@ -32,7 +33,7 @@ Image image_from_bytes(const std::vector<std::uint8_t>& rgb, int width, int heig
     return image;
 }
 
-// The editor keeps a file mesh's path absolute while it edits (core/mesh.h):
+// The editor keeps a file mesh's path absolute while it edits (core/model/mesh.h):
 // found from the folder of the preset it was read from, written relative to
 // the folder it is saved into.
 Preset found_from(Preset preset, const std::filesystem::path& preset_file) {
@@ -137,7 +138,7 @@ void Editor::draw() {
     receive_thumbnails();
     layout_.clear();
     panel_.layout = options_.dump_layout.empty() ? nullptr : &layout_;
-    run_command(shortcut_command());
+    run_command(ui::shortcut_command());
 
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     draw_menu_bar();
@@ -668,11 +669,10 @@ void Editor::run_preset_action(const ui::PresetAction& action) {
                 const Preset preset = found_from(load_preset(file, &warnings), file);
                 for (const std::string& w : warnings) log_.error("warning: " + w);
                 Model& model = document_.model();
-                Material material = model.material;
-                Scene scene = model.scene;
-                apply_preset(preset, material, scene);
-                if (action.part != ui::ApplyPart::scene) model.material = material;
-                if (action.part != ui::ApplyPart::material) model.scene = scene;
+                Model applied = model;
+                apply_preset(preset, applied);
+                if (action.part != ui::ApplyPart::scene) model.material = applied.material;
+                if (action.part != ui::ApplyPart::material) model.scene = applied.scene;
                 const char* part = action.part == ui::ApplyPart::both ? "" : action.part == ui::ApplyPart::material ? " (material)" : " (scene)";
                 panel_.edited("apply " + action.name + part);
                 lights_state_.selected = std::min(lights_state_.selected, int(model.scene.lights.size()) - 1);

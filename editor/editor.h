@@ -3,19 +3,19 @@
 // app.cpp owns the window and the loop and calls into this once per frame.
 #pragma once
 
-#include "core/mesh.h"
-#include "core/preset_library.h"
-#include "core/probe.h"
+#include "core/model/mesh.h"
+#include "core/library/preset_library.h"
+#include "core/render/probe.h"
 #include "editor/app.h"
-#include "editor/autosave.h"
-#include "editor/document.h"
+#include "editor/session/autosave.h"
+#include "editor/session/document.h"
 #include "editor/frame_log.h"
-#include "editor/log.h"
+#include "editor/session/log.h"
 #include "editor/preview_texture.h"
-#include "editor/render_worker.h"
-#include "editor/settings.h"
-#include "editor/shortcuts.h"
-#include "editor/thumbnails.h"
+#include "editor/session/render_worker.h"
+#include "editor/session/settings.h"
+#include "ui/shortcuts.h"
+#include "editor/session/thumbnails.h"
 #include "ui/compare_panel.h"
 #include "ui/export_panel.h"
 #include "ui/file_browser.h"
@@ -33,6 +33,8 @@
 struct GLFWwindow;
 
 namespace shadelab::editor {
+
+using ui::Command;
 
 class Editor {
 public:

@@ -1,6 +1,6 @@
 // shadelab: the material editor, and the same renderer on the command line.
 // With a subcommand it runs headless; with none it opens the editor.
-#include "editor/commands/commands.h"
+#include "editor/cli/commands.h"
 
 #ifdef SHADELAB_HAS_GUI
 #include "editor/app.h"

@@ -6,6 +6,13 @@ add_executable(core_tests ${SHADELAB_CORE_TESTS})
 target_link_libraries(core_tests PRIVATE shadelab_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
+# Unit tests of the headless commands' parts: output templates, shards, escaping.
+file(GLOB SHADELAB_CLI_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli_units/*.cpp)
+add_executable(cli_unit_tests ${SHADELAB_CLI_UNIT_TESTS})
+target_include_directories(cli_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cli_unit_tests PRIVATE shadelab_cli GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+gtest_discover_tests(cli_unit_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
 # Tests of the shadelab executable, run as a user runs it.
 file(GLOB SHADELAB_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(cli_tests ${SHADELAB_CLI_TESTS})
@@ -23,17 +30,23 @@ add_dependencies(cli_tests shadelab)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
 if(SHADELAB_GUI)
-  # The editor's state, worker, settings and autosave: no window, no GL.
+  # The editor's session: document, worker, settings and autosave; no window, no GL.
+  file(GLOB SHADELAB_SESSION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/session/*.cpp)
+  add_executable(session_tests ${SHADELAB_SESSION_TESTS})
+  target_link_libraries(session_tests PRIVATE shadelab_session nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(session_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+  # The editor's own parts that need no window (the frame log).
   file(GLOB SHADELAB_EDITOR_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
   add_executable(editor_tests ${SHADELAB_EDITOR_TESTS})
-  target_link_libraries(editor_tests PRIVATE shadelab_editor nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  target_link_libraries(editor_tests PRIVATE shadelab_editor GTest::gtest GTest::gtest_main)
   gtest_discover_tests(editor_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
   # The panels, driven headlessly on a bare ImGui context (no window).
   file(GLOB SHADELAB_UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
   add_executable(ui_tests ${SHADELAB_UI_TESTS})
   target_include_directories(ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(ui_tests PRIVATE shadelab_editor GTest::gtest GTest::gtest_main)
+  target_link_libraries(ui_tests PRIVATE shadelab_session shadelab_ui GTest::gtest GTest::gtest_main)
   gtest_discover_tests(ui_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 
   # The real executable under Xvfb (xvfb-run, xdotool, ImageMagick's import).

@@ -1,6 +1,6 @@
 #include "ui/compare_panel.h"
 
-#include "core/enum_names.h"
+#include "core/model/enum_names.h"
 #include "ui/widgets.h"
 
 namespace shadelab::ui {

@@ -1,7 +1,7 @@
 // Compare: split the preview between two variants with the same camera and lights.
 #pragma once
 
-#include "core/model.h"
+#include "core/model/model.h"
 
 #include <optional>
 #include <string>

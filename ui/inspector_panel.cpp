@@ -1,5 +1,5 @@
 // Pixel inspector: the seed's equation at one pixel, term by term.
-#include "core/image.h"
+#include "core/render/image.h"
 #include "ui/panels.h"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 // Lights: the global ambient La and the list of point and directional lights.
-#include "core/enum_names.h"
-#include "core/illumination.h"
+#include "core/model/enum_names.h"
+#include "core/shading/illumination.h"
 #include "ui/panels.h"
 
 #include <glm/geometric.hpp>

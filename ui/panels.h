@@ -3,9 +3,9 @@
 // No panel calls GLFW or OpenGL: the preview receives its texture as an id.
 #pragma once
 
-#include "core/mesh.h"
-#include "core/model.h"
-#include "core/probe.h"
+#include "core/model/mesh.h"
+#include "core/model/model.h"
+#include "core/render/probe.h"
 #include "ui/file_browser.h"
 #include "ui/widgets.h"
 

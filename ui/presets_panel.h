@@ -1,9 +1,9 @@
 // Presets: the shipped and user libraries with thumbnails, search, apply,
 // and the library operations. The panel only asks; the editor does the file
-// work (core/preset_library.h) and reports the outcome in its log.
+// work (core/library/preset_library.h) and reports the outcome in its log.
 #pragma once
 
-#include "core/preset_library.h"
+#include "core/library/preset_library.h"
 #include "ui/widgets.h"
 
 #include <imgui.h>

@@ -1,5 +1,5 @@
 // Preview: the CPU render, fitted to the panel, with orbit, zoom and light dragging.
-#include "core/camera.h"
+#include "core/model/camera.h"
 #include "ui/panels.h"
 
 #include <glm/geometric.hpp>

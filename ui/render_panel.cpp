@@ -1,5 +1,5 @@
 // Render: how the model is shaded and shown.
-#include "core/enum_names.h"
+#include "core/model/enum_names.h"
 #include "ui/panels.h"
 
 namespace shadelab::ui {

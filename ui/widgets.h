@@ -4,7 +4,7 @@
 // label) and, when asked, where each widget was drawn (tests, --dump-layout).
 #pragma once
 
-#include "core/model.h"
+#include "core/model/model.h"
 
 #include <imgui.h>
 
@@ -51,7 +51,7 @@ bool checkbox(PanelContext& ctx, const char* label, bool& value, const char* hel
 // in the layout, and the edit's name for the undo history. Returns `changed`.
 bool finish_field(PanelContext& ctx, const char* label, const char* help, bool changed);
 
-// A combo over an enumeration's names (core/enum_names.h).
+// A combo over an enumeration's names (core/model/enum_names.h).
 template <class E, class Table>
 bool enum_combo(PanelContext& ctx, const char* label, E& value, const Table& table, const char* help) {
     bool changed = false;

@@ -2,9 +2,9 @@
 // checked by the Khronos glTF-Validator under Node (tests/gltf/validate.mjs).
 #include "cli/run.h"
 
-#include "core/gltf_io.h"
-#include "core/mesh.h"
-#include "core/preset.h"
+#include "core/formats/gltf_io.h"
+#include "core/formats/mesh_source.h"
+#include "core/formats/preset_io.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // shadelab import IMAGE brings it back.
 #include "cli/run.h"
 
-#include "core/image_io.h"
-#include "core/preset.h"
+#include "core/formats/image_io.h"
+#include "core/formats/preset_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // shadelab import FILE.mtl and shadelab export-mtl, run as a user runs them.
 #include "cli/run.h"
 
-#include "core/preset.h"
+#include "core/formats/preset_io.h"
 
 #include <gtest/gtest.h>
 

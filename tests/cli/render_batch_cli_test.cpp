@@ -2,7 +2,7 @@
 // --compare, --turntable, standard input and output, EXR, exit codes.
 #include "cli/run.h"
 
-#include "core/image_io.h"
+#include "core/formats/image_io.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

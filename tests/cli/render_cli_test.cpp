@@ -1,10 +1,10 @@
 // The shadelab executable run as a user runs it: exit codes, messages, files.
 #include "cli/run.h"
 
-#include "core/image_io.h"
-#include "core/mesh.h"
-#include "core/preset.h"
-#include "core/renderer.h"
+#include "core/formats/image_io.h"
+#include "core/formats/mesh_source.h"
+#include "core/formats/preset_io.h"
+#include "core/render/renderer.h"
 
 #include <gtest/gtest.h>
 

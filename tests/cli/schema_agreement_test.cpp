@@ -1,6 +1,6 @@
 // docs/preset.schema.json, checked by an independent validator (Ajv under Node),
 // against the shipped presets and against Shadelab's own loader.
-#include "core/preset.h"
+#include "core/formats/preset_io.h"
 
 #include <gtest/gtest.h>
 

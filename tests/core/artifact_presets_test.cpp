@@ -1,8 +1,8 @@
 // Each shipped artifact preset really shows its problem, measured on its render.
-#include "core/camera.h"
-#include "core/mesh.h"
-#include "core/preset.h"
-#include "core/renderer.h"
+#include "core/model/camera.h"
+#include "core/formats/mesh_source.h"
+#include "core/formats/preset_io.h"
+#include "core/render/renderer.h"
 
 #include <gtest/gtest.h>
 

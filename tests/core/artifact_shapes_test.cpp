@@ -1,5 +1,5 @@
 // The artifact meshes: the properties that make each show its problem.
-#include "core/mesh.h"
+#include "core/formats/mesh_source.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/atomic_file.h"
+#include "core/formats/atomic_file.h"
 
 #include "test_files.h"
 

@@ -1,4 +1,4 @@
-#include "core/contact_sheet.h"
+#include "core/render/contact_sheet.h"
 
 #include <gtest/gtest.h>
 

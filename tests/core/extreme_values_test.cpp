@@ -1,8 +1,8 @@
 // The model's laws over many random valid scenes, and the named extreme cases:
 // no input in the valid ranges may produce NaN, Inf or values outside [0,1].
-#include "core/illumination.h"
-#include "core/mesh.h"
-#include "core/renderer.h"
+#include "core/shading/illumination.h"
+#include "core/model/mesh.h"
+#include "core/render/renderer.h"
 
 #include <gtest/gtest.h>
 

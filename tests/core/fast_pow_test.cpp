@@ -1,5 +1,5 @@
 // fast_pow against std::pow in double precision, over the specular term's whole range.
-#include "core/fast_pow.h"
+#include "core/shading/fast_pow.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@ namespace shadelab {
 namespace {
 
 TEST(FastPow, WithinTheStatedBoundOfStdPow) {
-    // The bound of core/fast_pow.h: |fast - p| <= 4e-7 p (1 + |y|), y = n log2 x;
+    // The bound of core/shading/fast_pow.h: |fast - p| <= 4e-7 p (1 + |y|), y = n log2 x;
     // results below 2^-126 flush to 0; absolute error below 1e-6 for x <= 1.
     std::mt19937 random(42);
     std::uniform_real_distribution<double> unit(0.0, 1.0);

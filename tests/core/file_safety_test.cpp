@@ -1,9 +1,9 @@
 // No failure loses a file: a save killed at any moment, a full disk, a folder
 // the user may not write, and an image written to a device.
-#include "core/atomic_file.h"
-#include "core/image_io.h"
-#include "core/preset.h"
-#include "core/preset_library.h"
+#include "core/formats/atomic_file.h"
+#include "core/formats/image_io.h"
+#include "core/formats/preset_io.h"
+#include "core/library/preset_library.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // glTF export and import: structure of what is written (read back with
 // nlohmann/json, independently of tinygltf), round trips of every shipped
 // preset, another tool's conventions, glTF meshes, and a table of broken files.
-#include "core/gltf_io.h"
+#include "core/formats/gltf_io.h"
 
-#include "core/atomic_file.h"
-#include "core/material_mapping.h"
+#include "core/formats/atomic_file.h"
+#include "core/formats/material_mapping.h"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>

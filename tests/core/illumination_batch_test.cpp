@@ -1,6 +1,6 @@
 // The batch evaluation of the equation (the renderer's fast path) against the
 // scalar illuminate(), which the hand-computed tests of illumination_test.cpp check.
-#include "core/illumination_batch.h"
+#include "core/shading/illumination_batch.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Each term of the seed's equation against values worked out by hand.
-#include "core/illumination.h"
+#include "core/shading/illumination.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The Phong <-> glTF mapping of docs/gltf.md, against values worked out by hand.
-#include "core/material_mapping.h"
+#include "core/formats/material_mapping.h"
 
 #include <gtest/gtest.h>
 

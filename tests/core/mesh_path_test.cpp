@@ -1,6 +1,6 @@
 // Where the editor keeps a preset's file mesh: absolute while editing,
 // relative to the preset's folder when the file lies inside it.
-#include "core/mesh.h"
+#include "core/formats/mesh_source.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/mtl_io.h"
+#include "core/formats/mtl_io.h"
 
 #include "test_files.h"
 

@@ -1,4 +1,4 @@
-#include "core/orbit.h"
+#include "core/model/orbit.h"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>

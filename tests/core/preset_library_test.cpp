@@ -1,6 +1,6 @@
-#include "core/preset_library.h"
+#include "core/library/preset_library.h"
 
-#include "core/atomic_file.h"
+#include "core/formats/atomic_file.h"
 #include "test_files.h"
 
 #include <gtest/gtest.h>
@@ -281,26 +281,28 @@ INSTANTIATE_TEST_SUITE_P(
                     Sanitised{std::string(199, 'a') + "é", std::string(199, 'a')}));
 
 TEST(ApplyPreset, AMaterialOnlyPresetKeepsTheScene) {
-    Material material;
-    Scene scene;
+    Model model;
+    Material& material = model.material;
+    Scene& scene = model.scene;
     scene.ambient = {0.9, 0.8, 0.7};
     Preset p;
     p.material = Material{};
     p.material->shininess = 3;
-    apply_preset(p, material, scene);
+    apply_preset(p, model);
     EXPECT_EQ(material.shininess, 3);
     EXPECT_EQ(scene.ambient, glm::dvec3(0.9, 0.8, 0.7));
 }
 
 TEST(ApplyPreset, ARigKeepsTheMaterialAndAFullPresetReplacesBoth) {
-    Material material;
+    Model model;
+    Material& material = model.material;
+    Scene& scene = model.scene;
     material.shininess = 5;
-    Scene scene;
     Preset rig;
     rig.scene = Scene{};
     rig.scene->ambient = {0.1, 0.1, 0.1};
     rig.scene->lights.clear();
-    apply_preset(rig, material, scene);
+    apply_preset(rig, model);
     EXPECT_EQ(material.shininess, 5);
     EXPECT_EQ(scene.ambient, glm::dvec3(0.1));
     EXPECT_TRUE(scene.lights.empty());
@@ -308,7 +310,7 @@ TEST(ApplyPreset, ARigKeepsTheMaterialAndAFullPresetReplacesBoth) {
     both.material = Material{};
     both.material->shininess = 9;
     both.scene->ambient = {0.3, 0.3, 0.3};
-    apply_preset(both, material, scene);
+    apply_preset(both, model);
     EXPECT_EQ(material.shininess, 9);
     EXPECT_EQ(scene.ambient, glm::dvec3(0.3));
 }

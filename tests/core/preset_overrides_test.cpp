@@ -1,5 +1,5 @@
 // --set PATH=VALUE: parsed, applied to the document, read like the file.
-#include "core/preset_overrides.h"
+#include "core/formats/preset_overrides.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "core/preset.h"
+#include "core/formats/preset_io.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,8 @@
 // The pixel inspector's breakdown: the visible surface and every term, as rendered.
-#include "core/probe.h"
+#include "core/formats/mesh_source.h"
+#include "core/render/probe.h"
 
-#include "core/renderer.h"
+#include "core/render/renderer.h"
 
 #include <gtest/gtest.h>
 

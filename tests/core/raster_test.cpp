@@ -1,6 +1,6 @@
 // The fill rule: triangles that share edges cover every pixel exactly once.
-#include "core/camera.h"
-#include "core/raster.h"
+#include "core/model/camera.h"
+#include "core/render/raster.h"
 
 #include <gtest/gtest.h>
 

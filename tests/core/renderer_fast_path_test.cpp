@@ -3,11 +3,11 @@
 // every pixel centre of every triangle's bounding box tested with exact edge
 // functions, and the seed's equation evaluated in double precision with std::pow.
 // Every pixel of several scenes must agree within 1/255 after clamping.
-#include "core/camera.h"
-#include "core/mesh.h"
-#include "core/raster.h"
-#include "core/renderer.h"
-#include "core/thread_pool.h"
+#include "core/model/camera.h"
+#include "core/model/mesh.h"
+#include "core/render/raster.h"
+#include "core/render/renderer.h"
+#include "core/render/thread_pool.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Rendered images checked against the equation evaluated independently here,
 // in double precision, from the seed's formulas.
-#include "core/mesh.h"
-#include "core/renderer.h"
+#include "core/model/mesh.h"
+#include "core/render/renderer.h"
 
 #include <gtest/gtest.h>
 

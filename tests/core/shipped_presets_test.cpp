@@ -1,6 +1,6 @@
 // The presets Shadelab ships: canonical bytes, and the values of their sources.
-#include "core/preset.h"
-#include "core/preset_library.h"
+#include "core/formats/preset_io.h"
+#include "core/library/preset_library.h"
 
 #include "test_files.h"
 

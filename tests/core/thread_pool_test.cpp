@@ -1,9 +1,9 @@
 // The worker threads: every iteration runs exactly once, concurrent callers are
 // serialised, and a render on the pool equals the same render on one thread.
 // `make tsan` runs these under ThreadSanitizer.
-#include "core/mesh.h"
-#include "core/renderer.h"
-#include "core/thread_pool.h"
+#include "core/formats/mesh_source.h"
+#include "core/render/renderer.h"
+#include "core/render/thread_pool.h"
 
 #include <gtest/gtest.h>
 

@@ -6,11 +6,11 @@
 // request or a newer one.
 #include "e2e/xvfb.h"
 
-#include "core/image.h"
-#include "core/mesh.h"
-#include "core/model.h"
-#include "core/renderer.h"
-#include "core/thread_pool.h"
+#include "core/render/image.h"
+#include "core/formats/mesh_source.h"
+#include "core/model/model.h"
+#include "core/render/renderer.h"
+#include "core/render/thread_pool.h"
 
 #include <gtest/gtest.h>
 
@@ -149,7 +149,7 @@ TEST(EditorDragLatency, At512EveryEditReachesTheScreenAndTheFrameLogShowsWhen) {
     // measured by bench/editor_drag_latency.sh (docs/BENCHMARKS.md), not asserted
     // here, where ctest runs other tests beside this one on the same two cores.
     // The rule that decides full or coarse is tested with a fake clock in
-    // tests/editor/render_worker_test.cpp.
+    // tests/session/render_worker_test.cpp.
     std::cout << (render_ms < 4.0 ? "" : "The machine is busy (a render over a third of the 12 ms budget). ")
               << "Next-frame share, reported, not asserted: full " << 100 * full.next / std::max(1, full.edits) << " %, any "
               << 100 * any.next / std::max(1, any.edits) << " %\n";

@@ -3,7 +3,7 @@
 // on a material field (xdotool) changes the preview.
 #include "e2e/xvfb.h"
 
-#include "core/image_io.h"
+#include "core/formats/image_io.h"
 
 #include <gtest/gtest.h>
 

@@ -21,7 +21,7 @@ inline bool have(const char* tool) {
 inline int run_in_xvfb(const TempDir& dir, const std::string& script) {
     // Under ASan, Mesa's llvmpipe driver (dlopen'ed, unloaded at exit) leaves
     // allocations LeakSanitizer cannot attribute to any module; the editor's own
-    // code runs under the leak checker in ui_tests and editor_tests.
+    // code runs under the leak checker in ui_tests and session_tests.
     const std::string path = dir.write("script.sh", "set -e\nexport XDG_CONFIG_HOME='" + dir.path("config") +
                                                         "'\nexport ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\"\n"
                                                         "SHADELAB='" SHADELAB_EXE "'\n" + script);

@@ -7,8 +7,8 @@
 // normal per vertex and every vertex inside the unit sphere; every material
 // either imports as a valid preset (its canonical text a fixed point) or says
 // why not, naming the file.
-#include "core/gltf_io.h"
-#include "core/preset.h"
+#include "core/formats/gltf_io.h"
+#include "core/formats/preset_io.h"
 
 #include <glm/geometric.hpp>
 

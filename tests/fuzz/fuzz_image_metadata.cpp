@@ -1,7 +1,7 @@
 // Image-metadata import (`shadelab import IMAGE.png|IMAGE.exr`): the preset
 // `shadelab render` stores in the image's `shadelab:preset` attribute, read
 // with read_preset_metadata and checked with parse_preset, as
-// editor/commands/import_image.cpp does. OpenImageIO reads files, so every
+// editor/cli/import_image.cpp does. OpenImageIO reads files, so every
 // input goes through a file in /dev/shm (no disk, and write_image's fsync is free there).
 //
 // The first byte chooses the mode:
@@ -14,9 +14,9 @@
 //   other     as 'p'.
 // The only documented failures are an ImageIoError and a PresetError, each
 // naming the file.
-#include "core/image.h"
-#include "core/image_io.h"
-#include "core/preset.h"
+#include "core/render/image.h"
+#include "core/formats/image_io.h"
+#include "core/formats/preset_io.h"
 
 #include <unistd.h>
 

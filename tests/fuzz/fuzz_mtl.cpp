@@ -1,7 +1,7 @@
 // MTL import on arbitrary bytes: refused with an MtlError or a PresetError, or
 // every preset it makes is valid and survives format -> parse unchanged.
-#include "core/mtl_io.h"
-#include "core/preset.h"
+#include "core/formats/mtl_io.h"
+#include "core/formats/preset_io.h"
 
 #include <cstdint>
 #include <cstdlib>

@@ -1,6 +1,6 @@
 // The command line's `--set PATH=VALUE` (and `--compare PATH=A,B`) overrides,
 // applied to a preset the way `shadelab render` applies them
-// (editor/commands/render_plan.cpp: parse_override / make_override, then
+// (editor/cli/render_plan.cpp: parse_override / make_override, then
 // parse_preset with PresetEdits).
 //
 // Input: override lines, an empty line, then the preset text. A line starting
@@ -10,8 +10,8 @@
 // Every refusal is a PresetError naming where it came from; a preset that loads
 // has a canonical text that is a fixed point, and applying the same overrides
 // to that canonical text changes nothing.
-#include "core/preset.h"
-#include "core/preset_overrides.h"
+#include "core/formats/preset_io.h"
+#include "core/formats/preset_overrides.h"
 
 #include <cstdint>
 #include <cstdio>

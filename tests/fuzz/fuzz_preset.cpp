@@ -1,7 +1,7 @@
 // The preset loader and validator on arbitrary bytes: it must either refuse
 // with a PresetError or produce a preset whose canonical text reads back to the
 // same canonical text.
-#include "core/preset.h"
+#include "core/formats/preset_io.h"
 
 #include <cstdint>
 #include <cstdlib>

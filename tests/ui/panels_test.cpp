@@ -3,8 +3,8 @@
 // the editor does (a step when no widget is held any more).
 #include "ui/headless_imgui.h"
 
-#include "editor/document.h"
-#include "editor/shortcuts.h"
+#include "editor/session/document.h"
+#include "ui/shortcuts.h"
 #include "ui/panels.h"
 
 #include <GLFW/glfw3.h>
@@ -20,7 +20,6 @@ namespace shadelab {
 namespace {
 
 using editor::Document;
-using editor::Model;
 using test::HeadlessImGui;
 
 // Bit-for-bit equality of doubles: undo must restore exactly, not nearly.
@@ -45,7 +44,7 @@ protected:
                     });
     }
     void material_frame() {
-        frame([&](editor::Model& m) { ui::material_panel(ctx, m.material, m.scene.render.specular_model); });
+        frame([&](Model& m) { ui::material_panel(ctx, m.material, m.scene.render.specular_model); });
     }
     // Presses at (x, y), moves by dx in `steps` frames, releases.
     void drag(const std::function<void()>& draw, float x, float y, float dx, int steps, std::size_t* history_during = nullptr) {
@@ -151,7 +150,7 @@ TEST_F(PanelTest, ShininessSliderStaysInItsRange) {
 
 TEST_F(PanelTest, AddingALightIsOneStepAndUndoRemovesIt) {
     ui::LightsPanelState state;
-    const auto lights = [&] { frame([&](editor::Model& m) { ui::lights_panel(ctx, m.scene, state); }); };
+    const auto lights = [&] { frame([&](Model& m) { ui::lights_panel(ctx, m.scene, state); }); };
     lights();
     const std::size_t count = document.model().scene.lights.size();
     const ui::WidgetRect add = HeadlessImGui::find(layout, "add light");
@@ -172,7 +171,7 @@ TEST_F(PanelTest, AddingALightIsOneStepAndUndoRemovesIt) {
 TEST_F(PanelTest, AttenuationFieldEditsTheSelectedLight) {
     ui::LightsPanelState state;
     state.selected = 0;
-    const auto lights = [&] { frame([&](editor::Model& m) { ui::lights_panel(ctx, m.scene, state); }); };
+    const auto lights = [&] { frame([&](Model& m) { ui::lights_panel(ctx, m.scene, state); }); };
     lights();
     const ui::WidgetRect c2 = HeadlessImGui::find(layout, "c2");
     drag(lights, (c2.min.x + c2.max.x) / 2, (c2.min.y + c2.max.y) / 2, 50.0f, 5);
@@ -190,7 +189,7 @@ TEST_F(PanelTest, ChoosingAGltfFileInTheRenderPanelSetsTheMeshToItsAbsolutePath)
     document.commit("file mesh");
     render_state.browser.directory = folder;
 
-    const auto render = [&] { frame([&](editor::Model& m) { ui::render_panel(ctx, m.scene, render_state); }); };
+    const auto render = [&] { frame([&](Model& m) { ui::render_panel(ctx, m.scene, render_state); }); };
     render();
     EXPECT_TRUE(render_state.choosing_file) << "a file mesh with no file opens the browser";
     bool listed_notes = false;
@@ -215,7 +214,7 @@ TEST_F(PanelTest, ChoosingAGltfFileInTheRenderPanelSetsTheMeshToItsAbsolutePath)
 }
 
 TEST_F(PanelTest, CheckboxInRenderPanelTogglesOnce) {
-    const auto render = [&] { frame([&](editor::Model& m) { ui::render_panel(ctx, m.scene, render_state); }); };
+    const auto render = [&] { frame([&](Model& m) { ui::render_panel(ctx, m.scene, render_state); }); };
     render();
     const ui::WidgetRect box = HeadlessImGui::find(layout, "perspective-correct");
     const float x = box.min.x + 6, y = (box.min.y + box.max.y) / 2;
@@ -236,7 +235,7 @@ TEST_F(PanelTest, PreviewLeftDragOrbitsKeepingTheDistance) {
     ui::PreviewState state;
     ui::PreviewImage image;
     const auto preview = [&] {
-        frame([&](editor::Model& m) { ui::preview_panel(ctx, m.scene, image, state, 0, nullptr); });
+        frame([&](Model& m) { ui::preview_panel(ctx, m.scene, image, state, 0, nullptr); });
     };
     preview();
     const ImVec2 centre((state.image_min.x + state.image_max.x) / 2, (state.image_min.y + state.image_max.y) / 2);
@@ -253,7 +252,7 @@ TEST_F(PanelTest, PreviewHoverMapsToTheFullResolutionPixel) {
     ui::PreviewState state;
     ui::PreviewImage image;
     const auto preview = [&] {
-        frame([&](editor::Model& m) { ui::preview_panel(ctx, m.scene, image, state, 0, nullptr); });
+        frame([&](Model& m) { ui::preview_panel(ctx, m.scene, image, state, 0, nullptr); });
     };
     preview();
     // The image's top-left pixel, then the bottom-right one.
@@ -271,24 +270,24 @@ TEST(Shortcuts, CtrlZUndoesCtrlShiftZAndCtrlYRedo) {
     HeadlessImGui imgui;
     ImGuiIO& io = ImGui::GetIO();
     const auto press = [&](int key, bool ctrl, bool shift) {
-        editor::Command command = editor::Command::none;
+        ui::Command command = ui::Command::none;
         io.KeyCtrl = ctrl;
         io.KeyShift = shift;
         io.KeysDown[key] = true;
-        imgui.frame([&] { command = editor::shortcut_command(); });
+        imgui.frame([&] { command = ui::shortcut_command(); });
         io.KeysDown[key] = false;
         imgui.frame([] {});
         return command;
     };
-    EXPECT_EQ(press(GLFW_KEY_Z, true, false), editor::Command::undo);
-    EXPECT_EQ(press(GLFW_KEY_Z, true, true), editor::Command::redo);
-    EXPECT_EQ(press(GLFW_KEY_Y, true, false), editor::Command::redo);
-    EXPECT_EQ(press(GLFW_KEY_S, true, false), editor::Command::save);
-    EXPECT_EQ(press(GLFW_KEY_O, true, false), editor::Command::open);
-    EXPECT_EQ(press(GLFW_KEY_E, true, false), editor::Command::export_);
-    EXPECT_EQ(press(GLFW_KEY_Q, true, false), editor::Command::quit);
-    EXPECT_EQ(press(GLFW_KEY_F1, false, false), editor::Command::help);
-    EXPECT_EQ(press(GLFW_KEY_Z, false, false), editor::Command::none);
+    EXPECT_EQ(press(GLFW_KEY_Z, true, false), ui::Command::undo);
+    EXPECT_EQ(press(GLFW_KEY_Z, true, true), ui::Command::redo);
+    EXPECT_EQ(press(GLFW_KEY_Y, true, false), ui::Command::redo);
+    EXPECT_EQ(press(GLFW_KEY_S, true, false), ui::Command::save);
+    EXPECT_EQ(press(GLFW_KEY_O, true, false), ui::Command::open);
+    EXPECT_EQ(press(GLFW_KEY_E, true, false), ui::Command::export_);
+    EXPECT_EQ(press(GLFW_KEY_Q, true, false), ui::Command::quit);
+    EXPECT_EQ(press(GLFW_KEY_F1, false, false), ui::Command::help);
+    EXPECT_EQ(press(GLFW_KEY_Z, false, false), ui::Command::none);
 }
 
 }  // namespace

@@ -1,0 +1,74 @@
+// Reading and writing images. The format follows the file's extension.
+#pragma once
+
+#include "core/render/image.h"
+
+#include <filesystem>
+#include <string_view>
+#include <vector>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace shadelab {
+
+class ImageIoError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// True for formats that store floating-point radiance (.exr, .hdr): they get
+// the unclamped image; every other format gets display values in [0,1].
+bool is_float_format(const std::filesystem::path& path);
+
+struct ImageWriteOptions {
+    int bits = 8;                // 8 or 16 for integer formats that support both (PNG, TIFF)
+    std::string preset_json;     // stored in the file's metadata when not empty
+    // Integer formats: how the values are tagged. The bytes are always round(255 I),
+    // unencoded; "sRGB" says they are display values, to be shown as they are (as
+    // the editor's preview and a fixed-function OpenGL window show them), so image
+    // viewers do not brighten them as a "Linear" (gAMA 1.0) tag would make them do.
+    std::string color_space = "sRGB";
+};
+
+// Writes atomically: a temporary file beside `path`, then a rename, so an
+// existing file is replaced whole or left as it was. A device or a pipe
+// (/dev/null) is written straight, as PNG unless its name has an extension.
+// Throws ImageIoError.
+void write_image(const std::filesystem::path& path, const Image& image, const ImageWriteOptions& options = {});
+
+// Reads any format OpenImageIO reads, as floats in the file's own scale
+// (8-bit 255 reads as 1.0). Throws ImageIoError.
+Image read_image(const std::filesystem::path& path);
+
+// True for the integer formats write_image writes with 16 bits when asked (PNG, TIFF).
+bool supports_16_bits(const std::filesystem::path& path);
+
+// True when OpenImageIO has a writer for the file's extension.
+bool can_write_format(const std::filesystem::path& path);
+
+// True for formats whose files keep write_image's preset metadata on reading
+// (PNG and OpenEXR; TIFF, JPEG and HDR drop it).
+bool keeps_preset_metadata(const std::filesystem::path& path);
+
+// The bytes of the file write_image would write for a file named `name`
+// (only its extension matters), for writing an image to standard output.
+std::vector<char> encode_image(const std::filesystem::path& name, const Image& image,
+                               const ImageWriteOptions& options = {});
+
+// Text drawn into our images with OpenImageIO's text rendering and a Debian
+// font (fonts-dejavu-core). Throws ImageIoError when the font cannot be used.
+struct TextStyle {
+    int size = 14;                          // nominal height in pixels
+    glm::vec3 color{1.0f, 1.0f, 1.0f};
+    std::filesystem::path font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+};
+// The width in pixels `text` takes.
+int text_width(std::string_view text, const TextStyle& style);
+// Draws `text` centred on (x, y), clipped to the image.
+void draw_text(Image& image, int x, int y, std::string_view text, const TextStyle& style);
+
+// The preset JSON stored by write_image, if the file carries one.
+std::optional<std::string> read_preset_metadata(const std::filesystem::path& path);
+
+}  // namespace shadelab

@@ -1,0 +1,119 @@
+#include "core/shading/illumination.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace shadelab {
+
+namespace {
+vec3 to_float(const glm::dvec3& v) { return vec3(v); }
+
+// A unit vector, or `fallback` where v has no direction (zero length or not finite).
+vec3 normalize_or(vec3 v, vec3 fallback) {
+    const float len2 = glm::dot(v, v);
+    if (!(len2 > 1e-30f) || !std::isfinite(len2)) return fallback;
+    return v / std::sqrt(len2);
+}
+}  // namespace
+
+ShadingContext prepare_shading(const Material& material, const Scene& scene) {
+    ShadingContext ctx;
+    prepare_shading(material, scene, ctx);
+    return ctx;
+}
+
+void prepare_shading(const Material& material, const Scene& scene, ShadingContext& ctx) {
+    // Ambient reflection: I = La ka.
+    ctx.ambient = to_float(scene.ambient * material.ka);
+    ctx.shininess = static_cast<float>(material.shininess);
+    ctx.specular_model = scene.render.specular_model;
+    ctx.viewer = scene.render.viewer;
+    ctx.eye = to_float(scene.camera.eye);
+    ctx.to_viewer = normalize_or(to_float(scene.camera.eye - scene.camera.target), vec3(0, 0, 1));
+    ctx.lights.clear();
+    for (const Light& light : scene.lights) {
+        if (!light.enabled) continue;
+        ShadingLight s;
+        s.type = light.type;
+        s.position = to_float(light.position);
+        // A directional light travels along `direction`; L points the other way.
+        s.to_light = normalize_or(-to_float(light.direction), vec3(0, 1, 0));
+        s.diffuse = to_float(light.intensity * light.diffuse * material.kd);
+        s.specular = to_float(light.intensity * light.specular * material.ks);
+        s.c1 = static_cast<float>(light.attenuation.c1);
+        s.c2 = static_cast<float>(light.attenuation.c2);
+        s.c3 = static_cast<float>(light.attenuation.c3);
+        ctx.lights.push_back(s);
+    }
+}
+
+float attenuation(float c1, float c2, float c3, float d) {
+    // f_att = min(1 / (c1 + c2 d + c3 d^2), 1)
+    const float denominator = c1 + c2 * d + c3 * d * d;
+    if (!(denominator > 1.0f)) return 1.0f;  // also covers c1 = c2 = c3 = 0 (1/0 = inf, min(inf, 1) = 1)
+    return 1.0f / denominator;
+}
+
+vec3 halfway(vec3 l, vec3 v) {
+    // H = (L + V) / |L + V|
+    return normalize_or(l + v, vec3(0.0f));
+}
+
+float specular_phong(vec3 n, vec3 l, vec3 v, float shininess) {
+    if (glm::dot(n, l) <= 0.0f) return 0.0f;
+    // (R.V)^n with R = 2 (N.L) N - L
+    const float r_dot_v = glm::dot(reflect(n, l), v);
+    return r_dot_v > 0.0f ? std::pow(r_dot_v, shininess) : 0.0f;
+}
+
+float specular_blinn_phong(vec3 n, vec3 l, vec3 v, float shininess) {
+    if (glm::dot(n, l) <= 0.0f) return 0.0f;
+    // (N.H)^n with H = (L + V) / |L + V|
+    const float n_dot_h = glm::dot(n, halfway(l, v));
+    return n_dot_h > 0.0f ? std::pow(n_dot_h, shininess) : 0.0f;
+}
+
+vec3 view_direction(const ShadingContext& ctx, vec3 p) {
+    if (ctx.viewer == Viewer::infinite) return ctx.to_viewer;
+    return normalize_or(ctx.eye - p, ctx.to_viewer);
+}
+
+LightTerms light_terms(const ShadingContext& ctx, const ShadingLight& light, vec3 p, vec3 n, vec3 v) {
+    LightTerms t;
+    if (light.type == LightType::directional) {
+        t.l = light.to_light;
+    } else {
+        const vec3 to_light = light.position - p;
+        t.distance = glm::length(to_light);
+        // A light exactly at the shaded point has no direction: it lights the surface head-on.
+        t.l = normalize_or(to_light, n);
+        t.f_att = attenuation(light.c1, light.c2, light.c3, t.distance);
+    }
+    t.n_dot_l = glm::dot(n, t.l);
+    if (ctx.specular_model == SpecularModel::phong) {
+        t.r_or_h = reflect(n, t.l);
+        t.spec_cos = glm::dot(t.r_or_h, v);
+    } else {
+        t.r_or_h = halfway(t.l, v);
+        t.spec_cos = glm::dot(n, t.r_or_h);
+    }
+    if (t.n_dot_l <= 0.0f) return t;  // the light is behind the surface: no diffuse, no specular
+    // Lambert: Ld kd (N.L)
+    t.diffuse = t.f_att * t.n_dot_l * light.diffuse;
+    // Ls ks (R.V)^n or Ls ks (N.H)^n
+    if (t.spec_cos > 0.0f) t.specular = t.f_att * std::pow(t.spec_cos, ctx.shininess) * light.specular;
+    return t;
+}
+
+vec3 illuminate(const ShadingContext& ctx, vec3 p, vec3 n) {
+    const vec3 v = view_direction(ctx, p);
+    // I = La ka + sum of f_att [ Ld kd (N.L) + Ls ks spec ]
+    vec3 radiance = ctx.ambient;
+    for (const ShadingLight& light : ctx.lights) {
+        const LightTerms t = light_terms(ctx, light, p, n, v);
+        radiance += t.diffuse + t.specular;
+    }
+    return radiance;
+}
+
+}  // namespace shadelab

@@ -1,0 +1,116 @@
+// shadelab export PRESET.json -o OUT.gltf|OUT.glb: the preset's material as a
+// glTF 2.0 asset on a preview mesh (docs/gltf.md).
+#include "editor/cli/commands.h"
+
+#include "core/formats/atomic_file.h"
+#include "core/model/enum_names.h"
+#include "core/formats/gltf_io.h"
+#include "core/formats/mesh_source.h"
+#include "core/formats/preset_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <iostream>
+#include <memory>
+
+namespace shadelab::cli {
+
+namespace {
+
+struct ExportOptions {
+    std::string preset;
+    std::string output;
+    std::string mesh;  // a shape name or a .gltf/.glb file; empty: the preset's own mesh
+    bool no_mesh = false;
+    bool lights = false;
+    double metallic = 0.0;
+};
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+int run_export(const ExportOptions& options) {
+    const std::string ext = lower_extension(options.output);
+    if (ext != ".gltf" && ext != ".glb") {
+        std::cerr << "shadelab export: " << options.output << ": the output must end in .gltf or .glb\n";
+        return kExitBadInput;
+    }
+    Preset preset;
+    std::vector<std::string> warnings;
+    try {
+        preset = load_preset(options.preset, &warnings);
+    } catch (const PresetError& e) {
+        std::cerr << "shadelab export: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+
+    GltfExportOptions gltf;
+    gltf.binary = ext == ".glb";
+    gltf.lights = options.lights;
+    gltf.metallic = options.metallic;
+    if (!options.no_mesh) {
+        MeshSpec spec = preset.scene.value_or(Scene{}).mesh;
+        std::filesystem::path base = std::filesystem::path(options.preset).parent_path();
+        if (!options.mesh.empty()) {
+            if (auto shape = parse_enum<MeshShape>(options.mesh); shape && *shape != MeshShape::file) {
+                spec.shape = *shape;
+            } else {
+                spec.shape = MeshShape::file;  // a file named on the command line is relative to here
+                spec.path = options.mesh;
+                base.clear();
+            }
+        }
+        try {
+            gltf.mesh = build_mesh(spec, base, &warnings);
+        } catch (const GltfError& e) {
+            std::cerr << "shadelab export: " << e.what() << "\n";
+            return kExitBadInput;
+        }
+    }
+
+    try {
+        const std::vector<std::string> more = write_gltf(options.output, preset, gltf);
+        warnings.insert(warnings.end(), more.begin(), more.end());
+    } catch (const AtomicFileError& e) {
+        std::cerr << "shadelab export: " << e.what() << "\n";
+        return kExitFailure;
+    }
+    for (const std::string& w : warnings) std::cerr << "shadelab export: warning: " << w << "\n";
+    std::cout << "wrote " << options.output << ": material \"" << (preset.name.empty() ? "Shadelab material" : preset.name)
+              << "\"";
+    if (gltf.mesh) std::cout << " on " << gltf.mesh->triangle_count() << " triangles";
+    if (gltf.lights) std::cout << ", with the lights and the camera";
+    std::cout << "\n";
+    return kExitOk;
+}
+
+}  // namespace
+
+void add_export_command(CLI::App& app, int& exit_code) {
+    auto options = std::make_shared<ExportOptions>();
+    CLI::App* command = app.add_subcommand("export", "Export a preset's material as glTF 2.0 (.gltf or .glb)");
+    command->footer(
+        "\nThe material maps onto glTF's metallic-roughness model with KHR_materials_specular;\n"
+        "the exact preset is kept in the material's extras (docs/gltf.md).\n"
+        "\nExamples:\n"
+        "  shadelab export presets/materials/gold.json -o gold.glb\n"
+        "  shadelab export gold.json -o gold.gltf --mesh torus --lights\n"
+        "  shadelab export gold.json -o gold.glb --mesh chair.glb\n"
+        "  shadelab export gold.json -o gold-material.gltf --no-mesh\n");
+    command->add_option("preset", options->preset, "The preset file (JSON)")->required()->check(CLI::ExistingFile);
+    command->add_option("-o,--output", options->output, "The asset to write: OUT.gltf (JSON, buffer embedded) or OUT.glb")
+        ->required();
+    CLI::Option* mesh = command->add_option(
+        "--mesh", options->mesh, "The preview mesh: sphere|cube|torus|plane or a .gltf/.glb file (default: the preset's)");
+    command->add_flag("--no-mesh", options->no_mesh, "Write the material only, on no mesh")->excludes(mesh);
+    command->add_flag("--lights", options->lights,
+                      "Also write the scene's lights (KHR_lights_punctual) and its camera");
+    command->add_option("--metallic", options->metallic, "metallicFactor, 0 to 1 (default 0: kd and ks are kept exactly)")
+        ->check(CLI::Range(0.0, 1.0));
+    command->callback([options, &exit_code] { exit_code = run_export(*options); });
+}
+
+}  // namespace shadelab::cli

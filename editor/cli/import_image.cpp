@@ -1,0 +1,56 @@
+// shadelab import IMAGE.png|IMAGE.exr: the preset `shadelab render` stored in
+// the image's metadata, checked like any preset file and written canonically.
+#include "editor/cli/commands.h"
+#include "editor/cli/importers.h"
+
+#include "core/formats/atomic_file.h"
+#include "core/formats/image_io.h"
+#include "core/formats/preset_io.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace shadelab::cli {
+
+int import_image(const ImportRequest& options) {
+    std::optional<std::string> text;
+    try {
+        text = read_preset_metadata(options.input);
+    } catch (const ImageIoError& e) {
+        std::cerr << "shadelab import: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    if (!text) {
+        std::cerr << "shadelab import: " << options.input
+                  << ": carries no Shadelab preset (PNG and OpenEXR images written by shadelab render do)\n";
+        return kExitBadInput;
+    }
+    Preset preset;
+    std::vector<std::string> warnings;
+    try {
+        preset = parse_preset(*text, options.input + " (metadata)", &warnings);
+    } catch (const PresetError& e) {
+        std::cerr << "shadelab import: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    for (const std::string& w : warnings) std::cerr << "shadelab import: warning: " << w << "\n";
+    const std::string canonical = format_preset(preset);
+    if (options.output_dir.empty() || options.output_dir == "-") {
+        std::fwrite(canonical.data(), 1, canonical.size(), stdout);
+        return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
+    }
+    std::filesystem::path target(options.output_dir);
+    std::error_code ec;
+    if (std::filesystem::is_directory(target, ec))
+        target /= std::filesystem::path(options.input).stem().string() + ".json";
+    try {
+        write_file_atomically(target, canonical);  // replaced whole or not at all
+    } catch (const AtomicFileError& e) {
+        std::cerr << "shadelab import: " << e.what() << "\n";
+        return kExitFailure;
+    }
+    return kExitOk;
+}
+
+}  // namespace shadelab::cli

@@ -1,0 +1,165 @@
+#include "editor/cli/render_batch.h"
+
+#include "core/render/contact_sheet.h"
+#include "core/formats/gltf_io.h"
+#include "core/formats/image_io.h"
+#include "core/formats/mesh_source.h"
+#include "core/model/orbit.h"
+#include "core/render/renderer.h"
+#include "core/render/thread_pool.h"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+
+namespace shadelab::cli {
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The folders an output goes into, below its root (docs/cli.md: --out-dir is
+// created, a folder named by -o alone must exist).
+void create_folders(const RenderJob& job) {
+    const std::filesystem::path parent = job.output.parent_path();
+    if (parent.empty()) return;
+    std::error_code ec;
+    const bool root_exists = job.root.empty() || std::filesystem::is_directory(job.root, ec);
+    if (root_exists || job.create_root) std::filesystem::create_directories(parent);
+}
+
+struct RenderedVariant {
+    Preset preset;   // exactly what was rendered (turntable camera included)
+    Image radiance;
+};
+
+// The image a job writes: one render, or its --compare variants side by side. With
+// `consume`, the variants' images are moved and treated in place, not copied (a 2048^2
+// image is 48 MB); they are then gone.
+Image output_image(std::vector<RenderedVariant>& variants, const PlannedPreset& planned, bool floating, bool consume) {
+    std::vector<Image> images;
+    for (RenderedVariant& v : variants) {
+        const Overflow overflow = v.preset.scene->render.overflow;
+        if (!consume) {
+            images.push_back(floating ? v.radiance : apply_overflow(v.radiance, overflow));
+            continue;
+        }
+        images.push_back(std::move(v.radiance));
+        if (!floating) apply_overflow_in_place(images.back(), overflow);
+    }
+    if (images.size() == 1) return std::move(images.front());
+    std::vector<LabelledImage> cells;
+    for (std::size_t i = 0; i < images.size(); ++i)
+        cells.push_back({&images[i], planned.variant_labels[i], planned.variant_values[i]});
+    GridStyle style;
+    style.columns = static_cast<int>(cells.size());
+    return compose_grid(cells, style);
+}
+
+JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSettings& settings, ThreadPool* pool) {
+    const auto start = std::chrono::steady_clock::now();
+    const PlannedPreset& planned = plan.presets[job.preset];
+    JobResult result;
+    result.warnings = planned.warnings;
+    try {
+        std::vector<const Preset*> sources;
+        if (planned.variants.empty()) sources.push_back(&planned.preset);
+        for (const Preset& v : planned.variants) sources.push_back(&v);
+
+        std::vector<double> repeat_ms(static_cast<std::size_t>(settings.repeat), 0.0);
+        std::vector<RenderedVariant> variants;
+        // The renderer (and its depth buffer) is gone before the image is written.
+        std::optional<Renderer> renderer(std::in_place, pool);
+        for (const Preset* source : sources) {
+            RenderedVariant v{*source, {}};
+            Scene& scene = v.preset.scene ? *v.preset.scene : v.preset.scene.emplace();
+            if (job.frame) scene.camera = turntable_camera(scene.camera, *job.frame, settings.turntable_frames);
+            const Material material = v.preset.material.value_or(Material{});
+            // A glTF mesh ("shape": "file") is relative to the preset's folder (docs/gltf.md).
+            const Mesh mesh = build_mesh(scene.mesh, std::filesystem::path(planned.source).parent_path(), &result.warnings);
+            for (double& ms : repeat_ms) {
+                const auto render_start = std::chrono::steady_clock::now();
+                renderer->render(material, scene, mesh);
+                ms += since(render_start);
+            }
+            renderer->render(material, scene, mesh);
+            v.radiance = renderer->take_image();
+            result.triangles += mesh.triangle_count();
+            result.rendered_pixels += static_cast<long long>(scene.render.width) * scene.render.height;
+            variants.push_back(std::move(v));
+        }
+        renderer.reset();
+        std::nth_element(repeat_ms.begin(), repeat_ms.begin() + repeat_ms.size() / 2, repeat_ms.end());
+        result.median_render_ms = repeat_ms[repeat_ms.size() / 2];
+
+        // What the file remembers: the preset as rendered, or for a comparison the preset compared.
+        Preset remembered = planned.variants.empty() ? variants.front().preset : planned.preset;
+        if (!planned.variants.empty() && job.frame && remembered.scene)
+            remembered.scene->camera = variants.front().preset.scene->camera;
+
+        std::optional<bool> written_kind;
+        Image written;
+        if (!job.output.empty()) {
+            const std::filesystem::path name = job.output == "-" ? std::filesystem::path("image." + settings.stdout_format) : job.output;
+            const bool floating = is_float_format(name);
+            // A contact sheet of the other kind of values needs the radiance again.
+            const bool needed_again = settings.keep_for_sheet && settings.sheet_is_float != floating;
+            written = output_image(variants, planned, floating, !needed_again);
+            written_kind = floating;
+            result.width = written.width;
+            result.height = written.height;
+            ImageWriteOptions options;
+            options.bits = settings.bits;
+            options.preset_json = format_preset(remembered);
+            if (settings.bits == 16 && !floating && !supports_16_bits(name))
+                result.warnings.push_back(name.extension().string() + " stores 8 bits per channel; --bits 16 ignored");
+            if (job.output == "-") {
+                result.stdout_bytes = encode_image(name, written, options);
+            } else {
+                create_folders(job);
+                write_image(job.output, written, options);
+            }
+        }
+        if (settings.keep_for_sheet) {
+            if (written_kind == settings.sheet_is_float) result.sheet_cell = std::move(written);
+            else result.sheet_cell = output_image(variants, planned, settings.sheet_is_float, true);
+            if (job.output.empty()) {
+                result.width = result.sheet_cell.width;
+                result.height = result.sheet_cell.height;
+            }
+        }
+        result.ok = true;
+    } catch (const GltfError& e) {
+        result.error = e.what();
+        result.bad_input = true;
+    } catch (const std::filesystem::filesystem_error& e) {
+        result.error = job.output.string() + ": cannot create the folder: " + e.code().message();
+    } catch (const std::exception& e) {
+        result.error = e.what();
+    }
+    result.milliseconds = since(start);
+    return result;
+}
+
+}  // namespace
+
+std::vector<JobResult> run_batch(const RenderPlan& plan, const BatchSettings& settings, const JobDone& done) {
+    std::vector<JobResult> results(plan.jobs.size());
+    ThreadPool pool(settings.threads);
+    if (plan.jobs.size() == 1) {
+        // One image: its rows in parallel.
+        results[0] = run_job(plan, plan.jobs[0], settings, &pool);
+        done(0, results[0]);
+    } else {
+        // Many images: one per thread at a time, each rendered on its thread alone.
+        pool.parallel_for(plan.jobs.size(), [&](std::size_t i) {
+            results[i] = run_job(plan, plan.jobs[i], settings, nullptr);
+            done(i, results[i]);
+        });
+    }
+    return results;
+}
+
+}  // namespace shadelab::cli
