@@ -1,6 +1,7 @@
 // glTF 2.0: presets exported as materials on a preview mesh, materials imported
 // back as presets, and glTF meshes loaded as preview meshes (docs/gltf.md).
-// gltf_io.cpp is the only file that knows tinygltf; this header speaks our types.
+// Only the gltf_*.cpp files beside it know tinygltf, through their private door
+// gltf_tinygltf.h (docs/architecture.md); this header speaks our types.
 #pragma once
 
 #include "core/model/mesh.h"

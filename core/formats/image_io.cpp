@@ -2,13 +2,13 @@
 #include "core/formats/image_io.h"
 
 #include "core/formats/atomic_file.h"
+#include "core/formats/file_kind.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <cctype>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -19,12 +19,6 @@ namespace shadelab {
 namespace {
 
 constexpr const char* kPresetAttribute = "shadelab:preset";
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
 
 std::string nonempty(std::string text, const char* fallback) { return text.empty() ? fallback : text; }
 

@@ -1,4 +1,4 @@
-// The seed's Phong material and glTF 2.0's metallic-roughness material (with
+// The Phong material of docs/model.md and glTF 2.0's metallic-roughness material (with
 // KHR_materials_specular), mapped onto each other. Pure functions; the
 // reasoning, the formulas and a table of n against roughness are in docs/gltf.md.
 #pragma once

@@ -3,13 +3,12 @@
 #include "editor/cli/commands.h"
 
 #include "core/formats/atomic_file.h"
+#include "core/formats/file_kind.h"
 #include "core/model/enum_names.h"
 #include "core/formats/gltf_io.h"
 #include "core/formats/mesh_source.h"
 #include "core/formats/preset_io.h"
 
-#include <algorithm>
-#include <cctype>
 #include <iostream>
 #include <memory>
 
@@ -25,12 +24,6 @@ struct ExportOptions {
     bool lights = false;
     double metallic = 0.0;
 };
-
-std::string lower_extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
 
 int run_export(const ExportOptions& options) {
     const std::string ext = lower_extension(options.output);

@@ -2,8 +2,8 @@
 #include "editor/cli/commands.h"
 #include "editor/cli/importers.h"
 
-#include <algorithm>
-#include <cctype>
+#include "core/formats/file_kind.h"
+
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -27,12 +27,6 @@ constexpr Importer kImporters[] = {
     {".gltf", "glTF 2.0: one material (--material) as the preset file -o PRESET.json", import_gltf},
     {".glb", "binary glTF 2.0: as .gltf", import_gltf},
 };
-
-std::string lower_extension(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    return ext;
-}
 
 int run_import(const ImportRequest& request) {
     const std::string ext = lower_extension(request.input);
