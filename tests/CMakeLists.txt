@@ -59,3 +59,7 @@ if(SHADELAB_GUI)
   # One X server at a time keeps them quick and steady on 2 cores.
   gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
 endif()
+
+# The house's include rules (docs/architecture.md): no compiler, no window.
+add_test(NAME ArchitectureIncludes
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.py ${PROJECT_SOURCE_DIR})
