@@ -41,7 +41,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian's OpenImageIO target names /usr/include/opencv4, which exists only with
-# libopencv-dev installed; drop the entries that do not exist (NOTES-debian-stack.md).
+# libopencv-dev installed; drop the entries that do not exist (Debian 12's libopenimageio-dev).
 get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
 set(_oiio_existing)
 foreach(_dir IN LISTS _oiio_includes)

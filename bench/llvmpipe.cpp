@@ -18,7 +18,7 @@ namespace {
 
 constexpr int kMaxLights = 16;
 
-// The seed's equation, as core/shading/illumination.cpp evaluates it (local viewer, Phong specular).
+// The equation of docs/model.md, as core/shading/illumination.cpp evaluates it (local viewer, Phong specular).
 constexpr const char* kIlluminate = R"(
 uniform vec3 ambient;            // La ka
 uniform vec3 eye;

@@ -31,8 +31,8 @@ std::vector<Light> point_lights(int n);
 Frame sphere_frame(int size, Shading shading, int lights, std::shared_ptr<const Mesh> mesh);
 
 // Every scene of the issue: sizes, shading models, light counts, the 1M-triangle mesh,
-// and the 24 classic presets at 256^2 (from presets/materials when they are there,
-// else the values of shared/data/classic-opengl-materials.csv).
+// and the 24 classic presets at 256^2 (presets/materials, the classic table of
+// docs/presets.md; a CSV of the same table when they are missing).
 std::vector<BenchScene> all_scenes();
 
 }  // namespace shadelab::bench
