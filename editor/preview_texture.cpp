@@ -17,7 +17,8 @@ void PreviewTexture::upload(const std::uint8_t* rgb, int width, int height, int 
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     if (texture_width_ != full_width || texture_height_ != full_height) {
-        // Nearest: the preview shows the renderer's pixels, not a blend of them.
+        // Magnified, nearest: the preview shows the renderer's pixels, not a
+        // blend of them. Shrunk to fit, linear: no pixels dropped at random.
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);

@@ -1,40 +1,17 @@
 #include "ui/export_panel.h"
 
+#include "ui/theme.h"
 #include "ui/widgets.h"
 
 #include <imgui.h>
 
 namespace shadelab::ui {
 
-namespace {
-
-const char* format_name(ExportFormat format) {
-    switch (format) {
-        case ExportFormat::gltf: return "glTF 2.0 (.gltf + .bin)";
-        case ExportFormat::glb: return "glTF 2.0 binary (.glb)";
-        case ExportFormat::mtl: return "Wavefront material (.mtl)";
-        case ExportFormat::png: return "PNG image of the preview (.png)";
-    }
-    return "?";
-}
-
-}  // namespace
-
-const char* extension(ExportFormat format) {
-    switch (format) {
-        case ExportFormat::gltf: return ".gltf";
-        case ExportFormat::glb: return ".glb";
-        case ExportFormat::mtl: return ".mtl";
-        case ExportFormat::png: return ".png";
-    }
-    return "";
-}
-
 std::optional<std::filesystem::path> export_panel(ExportPanelState& state, const std::vector<ExportFormat>& formats) {
     std::optional<std::filesystem::path> chosen;
-    if (ImGui::BeginCombo("format", format_name(state.format))) {
+    if (ImGui::BeginCombo("format", export_format_name(state.format))) {
         for (ExportFormat f : formats)
-            if (ImGui::Selectable(format_name(f), f == state.format)) state.format = f;
+            if (ImGui::Selectable(export_format_name(f), f == state.format)) state.format = f;
         ImGui::EndCombo();
     }
     // Keep the file name's extension in step with the format.
@@ -55,7 +32,7 @@ std::optional<std::filesystem::path> export_panel(ExportPanelState& state, const
     if (ImGui::Button("Export", ImVec2(ImGui::GetFontSize() * 7.0f, 0))) chosen = state.browser.chosen();
     ImGui::EndDisabled();
     if (!state.message.empty()) {
-        ImGui::PushStyleColor(ImGuiCol_Text, state.ok ? ImVec4(0.55f, 0.85f, 0.55f, 1) : ImVec4(1.0f, 0.45f, 0.4f, 1));
+        ImGui::PushStyleColor(ImGuiCol_Text, state.ok ? kOkColour : kErrorColour);
         ImGui::TextWrapped("%s", state.message.c_str());
         ImGui::PopStyleColor();
     }

@@ -2,6 +2,7 @@
 // file; the editor writes it and hands back the outcome to show.
 #pragma once
 
+#include "core/formats/export_format.h"
 #include "ui/file_browser.h"
 
 #include <filesystem>
@@ -11,7 +12,7 @@
 
 namespace shadelab::ui {
 
-enum class ExportFormat { gltf, glb, mtl, png };
+using shadelab::ExportFormat;
 
 struct ExportPanelState {
     ExportFormat format = ExportFormat::png;
@@ -21,8 +22,6 @@ struct ExportPanelState {
     std::string message;         // the outcome of the last export
     bool ok = false;
 };
-
-const char* extension(ExportFormat format);
 
 // Returns the path to write when the user presses Export (or Enter in the name field).
 std::optional<std::filesystem::path> export_panel(ExportPanelState& state, const std::vector<ExportFormat>& formats);

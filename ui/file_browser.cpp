@@ -1,5 +1,6 @@
 #include "ui/file_browser.h"
 
+#include "ui/theme.h"
 #include "ui/widgets.h"
 
 #include <imgui.h>
@@ -62,7 +63,7 @@ std::optional<std::filesystem::path> file_browser(FileBrowser& browser, float he
 
     const std::vector<Entry> entries = list(browser);
     if (ImGui::BeginChild("##entries", ImVec2(0, height), true)) {
-        if (!browser.error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", browser.error.c_str());
+        if (!browser.error.empty()) ImGui::TextColored(kErrorColour, "%s", browser.error.c_str());
         for (const Entry& e : entries) {
             const std::string label = (e.directory ? "[dir]  " : "       ") + e.name;
             if (ImGui::Selectable(label.c_str(), !e.directory && e.name == browser.file_name,

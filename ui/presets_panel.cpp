@@ -1,5 +1,7 @@
 #include "ui/presets_panel.h"
 
+#include "ui/theme.h"
+
 #include <imgui_stdlib.h>
 
 #include <algorithm>
@@ -99,7 +101,7 @@ PresetAction presets_panel(PanelContext& ctx, PresetsPanelState& state, const st
             ImGui::Text("%s%s%s", e.name.c_str(), open_now ? (dirty ? "  * (open, unsaved)" : "  (open)") : "",
                         e.shadows_shipped ? "  (shadows shipped)" : "");
             if (!e.problem.empty()) {
-                ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+                ImGui::PushStyleColor(ImGuiCol_Text, kErrorColour);
                 ImGui::TextUnformatted(("broken: " + e.problem).c_str());
                 ImGui::PopStyleColor();
             } else {

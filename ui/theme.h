@@ -1,11 +1,17 @@
 // The editor's look: one dark theme with a warm accent, and DejaVu Sans.
 #pragma once
 
+#include <imgui.h>
+
 namespace shadelab::ui {
 
 // The font file the editor uses when it exists (Debian's fonts-dejavu-core).
 inline constexpr const char* kFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
 inline constexpr const char* kMonoFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf";
+
+// Text that reports a failure (errors, broken presets) and a success.
+inline const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
+inline const ImVec4 kOkColour(0.55f, 0.85f, 0.55f, 1.0f);
 
 struct Fonts {
     bool dejavu = false;  // false: ImGui's own font (the file was missing)

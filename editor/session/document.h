@@ -63,8 +63,6 @@ public:
     void set_file(std::filesystem::path path, std::string name);
 
     const std::string& name() const { return name_; }
-    const std::string& description() const { return description_; }
-    void set_description(std::string text) { description_ = std::move(text); }
     const std::filesystem::path& path() const { return path_; }
 
     // The document as a preset (material and scene), keeping the fields of

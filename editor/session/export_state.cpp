@@ -4,6 +4,7 @@
 #include "core/formats/gltf_io.h"
 #include "core/formats/image_io.h"
 #include "core/formats/mtl_io.h"
+#include "core/render/display.h"
 #include "core/render/renderer.h"
 
 #include <stdexcept>
@@ -18,28 +19,28 @@ std::vector<std::string> export_state(const std::filesystem::path& path, const P
         return *mesh;
     };
     switch (choice.format) {
-        case ui::ExportFormat::gltf:
-        case ui::ExportFormat::glb: {
+        case ExportFormat::gltf:
+        case ExportFormat::glb: {
             GltfExportOptions gltf;
-            gltf.binary = choice.format == ui::ExportFormat::glb;
+            gltf.binary = choice.format == ExportFormat::glb;
             gltf.lights = choice.include_lights;
             if (choice.include_mesh) gltf.mesh = preview_mesh();
             return write_gltf(path, preset, gltf);
         }
-        case ui::ExportFormat::mtl: {
+        case ExportFormat::mtl: {
             const std::string name = preset.name.empty() ? path.stem().string() : preset.name;
             std::string comment = "From the Shadelab editor";
             if (!preset.description.empty()) comment += "\n" + preset.description;
             write_file_atomically(path, format_mtl(name, *preset.material, comment));
             return {};
         }
-        case ui::ExportFormat::png: {
+        case ExportFormat::png: {
             // The preview at full resolution, rendered exactly as `shadelab render` renders it.
             Renderer renderer;
-            const Image& radiance = renderer.render(*preset.material, *preset.scene, preview_mesh());
+            const DisplayImage display = render_display(Model{*preset.material, *preset.scene}, preview_mesh(), renderer);
             ImageWriteOptions write;
             write.preset_json = format_preset(preset);
-            write_image(path, apply_overflow(radiance, preset.scene->render.overflow), write);
+            write_image(path, image_from_display_bytes(display.rgb, display.width, display.height), write);
             return {};
         }
     }

@@ -5,7 +5,7 @@
 
 #include "core/model/mesh.h"
 #include "core/formats/preset_io.h"
-#include "ui/export_panel.h"
+#include "core/formats/export_format.h"
 
 #include <filesystem>
 #include <string>
@@ -14,7 +14,7 @@
 namespace shadelab::editor {
 
 struct ExportChoice {
-    ui::ExportFormat format = ui::ExportFormat::png;
+    ExportFormat format = ExportFormat::png;
     bool include_mesh = true;     // glTF: the preview mesh, or the material alone
     bool include_lights = false;  // glTF: KHR_lights_punctual and the camera
 };

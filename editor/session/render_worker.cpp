@@ -1,6 +1,7 @@
 #include "editor/session/render_worker.h"
 
 #include "core/formats/mesh_source.h"
+#include "core/render/display.h"
 #include "core/render/renderer.h"
 #include "core/render/thread_pool.h"
 
@@ -37,23 +38,6 @@ void ResolutionRule::learn(int w, int h, double render_ms, double now_ms) {
 namespace {
 
 double now_ms() { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-// Writes columns [x0, x1) of `radiance`'s display bytes into `rgb` (3 per
-// pixel, rows of radiance.width): the bytes to_display_bytes(apply_overflow(
-// radiance, overflow)) gives, the same operations in the same order, without
-// the two whole-image copies (they took as long as a 512^2 render). Returns
-// the overflow factor: 1 for clamp; for normalise, 1 / the largest channel value.
-float write_display_bytes(const Image& radiance, Overflow overflow, int x0, int x1, std::vector<std::uint8_t>& rgb) {
-    const float largest = overflow == Overflow::normalize ? largest_channel(radiance) : 0.0f;
-    const bool scaled = largest > 0.0f;
-    for (int y = 0; y < radiance.height; ++y)
-        for (int x = x0; x < x1; ++x) {
-            const std::size_t i = std::size_t(y) * radiance.width + x;
-            const glm::vec3 p = scaled ? radiance.pixels[i] / largest : radiance.pixels[i];
-            for (int c = 0; c < 3; ++c) rgb[3 * i + c] = to_display_byte(p[c]);  // it clamps to [0,1] as apply_overflow does
-        }
-    return scaled ? 1.0f / largest : 1.0f;
-}
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include "core/formats/mesh_source.h"
 #include "core/formats/preset_io.h"
+#include "core/render/display.h"
 #include "core/render/renderer.h"
 
 #include <algorithm>
@@ -16,15 +17,13 @@ Thumbnail render_thumbnail(const std::filesystem::path& path, int size) {
         const Preset preset = load_preset(path);
         Model model;
         apply_preset(preset, model);
-        Material& material = model.material;
         Scene& scene = model.scene;
         scene.render.width = scene.render.height = size;
         // A thumbnail is small: 32 x 64 subdivisions are more than its pixels show.
         scene.mesh.stacks = std::min(scene.mesh.stacks, 32);
         scene.mesh.slices = std::min(scene.mesh.slices, 64);
         Renderer renderer;
-        const Image& radiance = renderer.render(material, scene, build_mesh(scene.mesh, path.parent_path()));
-        t.rgb = to_display_bytes(apply_overflow(radiance, scene.render.overflow));
+        t.rgb = render_display(model, build_mesh(scene.mesh, path.parent_path()), renderer).rgb;
     } catch (const std::exception& e) {
         t.error = e.what();
     }

@@ -60,7 +60,7 @@ protected:
 
 TEST_F(ExportState, GltfHoldsKdAsBaseColourAndTheMeshCounts) {
     const fs::path path = folder / "clay.gltf";
-    export_state(path, preset, &mesh, {ui::ExportFormat::gltf, true, true});
+    export_state(path, preset, &mesh, {ExportFormat::gltf, true, true});
     const nlohmann::json gltf = nlohmann::json::parse(read(path));
     EXPECT_EQ(gltf["asset"]["version"], "2.0");
     const auto& base = gltf["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"];
@@ -75,7 +75,7 @@ TEST_F(ExportState, GltfHoldsKdAsBaseColourAndTheMeshCounts) {
 
 TEST_F(ExportState, GlbHasAValidHeaderAndTheMaterialAloneHasNoMesh) {
     const fs::path path = folder / "clay.glb";
-    export_state(path, preset, &mesh, {ui::ExportFormat::glb, false, false});
+    export_state(path, preset, &mesh, {ExportFormat::glb, false, false});
     const std::string bytes = read(path);
     ASSERT_GE(bytes.size(), 20u);
     std::uint32_t magic, version, length, json_length;
@@ -94,7 +94,7 @@ TEST_F(ExportState, GlbHasAValidHeaderAndTheMaterialAloneHasNoMesh) {
 
 TEST_F(ExportState, MtlLinesHoldTheCoefficients) {
     const fs::path path = folder / "clay.mtl";
-    export_state(path, preset, &mesh, {ui::ExportFormat::mtl, true, false});
+    export_state(path, preset, &mesh, {ExportFormat::mtl, true, false});
     std::istringstream in(read(path));
     std::map<std::string, std::vector<double>> values;
     std::string line, name;
@@ -114,7 +114,7 @@ TEST_F(ExportState, MtlLinesHoldTheCoefficients) {
 
 TEST_F(ExportState, PngIsThePreviewWithThePresetInItsMetadata) {
     const fs::path path = folder / "clay.png";
-    export_state(path, preset, &mesh, {ui::ExportFormat::png, true, false});
+    export_state(path, preset, &mesh, {ExportFormat::png, true, false});
     const Image image = read_image(path);
     ASSERT_EQ(image.width, 64);
     ASSERT_EQ(image.height, 64);
@@ -131,13 +131,13 @@ TEST_F(ExportState, PngIsThePreviewWithThePresetInItsMetadata) {
 TEST_F(ExportState, FailuresNameTheFileAndLeaveNothingBehind) {
     const fs::path missing = folder / "no-such-folder" / "clay.glb";
     try {
-        export_state(missing, preset, &mesh, {ui::ExportFormat::glb, true, false});
+        export_state(missing, preset, &mesh, {ExportFormat::glb, true, false});
         FAIL() << "exported into a missing folder";
     } catch (const std::exception& e) {
         EXPECT_NE(std::string(e.what()).find(missing.string()), std::string::npos) << e.what();
     }
     try {
-        export_state(folder / "clay.png", preset, nullptr, {ui::ExportFormat::png, true, false});
+        export_state(folder / "clay.png", preset, nullptr, {ExportFormat::png, true, false});
         FAIL() << "rendered without a mesh";
     } catch (const std::exception& e) {
         EXPECT_NE(std::string(e.what()).find("clay.png"), std::string::npos) << e.what();

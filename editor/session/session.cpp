@@ -1,0 +1,200 @@
+#include "editor/session/session.h"
+
+#include "core/formats/atomic_file.h"
+#include "core/formats/mesh_source.h"
+#include "core/formats/preset_io.h"
+
+#include <exception>
+#include <utility>
+
+namespace shadelab::editor {
+
+Preset found_from(Preset preset, const std::filesystem::path& preset_file) {
+    if (preset.scene) preset.scene->mesh = mesh_found_from(preset.scene->mesh, preset_file.parent_path());
+    return preset;
+}
+
+Preset relative_to(Preset preset, const std::filesystem::path& folder) {
+    if (preset.scene) preset.scene->mesh = mesh_relative_to(preset.scene->mesh, folder);
+    return preset;
+}
+
+Session::Session(PresetLibrary library, Settings settings) : library_(std::move(library)), settings_(std::move(settings)) {
+    refresh_library();
+}
+
+void Session::refresh_library() {
+    try {
+        entries_ = library_.list();
+    } catch (const std::exception& e) {
+        log_.error(std::string("preset library: ") + e.what());
+    }
+}
+
+std::vector<std::string> Session::material_presets() const {
+    std::vector<std::string> names;
+    for (const LibraryEntry& e : entries_)
+        if (e.has_material && e.problem.empty()) names.push_back(e.name);
+    return names;
+}
+
+std::string Session::entry_name_of(const std::filesystem::path& path) const {
+    std::string name;
+    std::error_code ec;
+    for (const LibraryEntry& e : entries_)
+        if (std::filesystem::equivalent(e.path, path, ec)) name = e.name;
+    return name;
+}
+
+void Session::remember(const std::filesystem::path& path) { settings_.last_preset = std::filesystem::absolute(path).string(); }
+
+bool Session::open(const std::filesystem::path& path) {
+    std::vector<std::string> warnings;
+    try {
+        const Preset preset = found_from(load_preset(path, &warnings), path);
+        document_.open(preset, path);
+        library_name_ = entry_name_of(path);
+        for (const std::string& w : warnings) log_.error("warning: " + w);
+        log_.info("Opened " + path.string());
+        remember(path);
+        return true;
+    } catch (const PresetError& e) {
+        log_.error(e.what());
+        return false;
+    }
+}
+
+Session::SaveOutcome Session::save() {
+    if (!library_name_.empty()) {
+        try {
+            // A shipped preset is read-only: saving it makes the user's own copy, which shadows it.
+            const Preset preset = relative_to(document_.to_preset(), library_.user_dir());
+            const std::filesystem::path path = library_.save(library_name_, preset);
+            document_.mark_saved(path, document_.name());
+            remember(path);
+            log_.info("Saved " + library_name_ + " to " + path.string());
+            refresh_library();
+            return SaveOutcome::saved;
+        } catch (const std::exception& e) {
+            log_.error(std::string("save failed: ") + e.what());
+            return SaveOutcome::failed;
+        }
+    }
+    if (document_.path().empty()) return SaveOutcome::needs_name;
+    // A copy: save_to() changes the document's path.
+    return save_to(std::filesystem::path(document_.path())) ? SaveOutcome::saved : SaveOutcome::failed;
+}
+
+bool Session::save_to(const std::filesystem::path& path) {
+    try {
+        Preset preset = relative_to(document_.to_preset(), path.parent_path());
+        if (document_.path().empty() || path != document_.path()) preset.name = path.stem().string();
+        write_file_atomically(path, format_preset(preset));
+        document_.mark_saved(path, preset.name);
+        library_name_ = entry_name_of(path);
+        remember(path);
+        log_.info("Saved " + path.string());
+        refresh_library();
+        return true;
+    } catch (const std::exception& e) {
+        log_.error(std::string("save failed: ") + e.what());
+        return false;
+    }
+}
+
+bool Session::save_as(const std::string& name) {
+    bool saved = false;
+    try {
+        Preset preset = relative_to(document_.to_preset(), library_.user_dir());
+        preset.name = name;
+        const std::filesystem::path path = library_.save_as(name, preset);
+        document_.mark_saved(path, name);
+        library_name_ = name;
+        remember(path);
+        log_.info("Saved as " + name + " (" + path.string() + ")");
+        saved = true;
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+    }
+    refresh_library();
+    return saved;
+}
+
+bool Session::rename(const std::string& from, const std::string& to) {
+    bool renamed = false;
+    try {
+        const std::filesystem::path path = library_.rename(from, to);
+        if (library_name_ == from) {
+            library_name_ = to;
+            document_.set_file(path, to);
+        }
+        log_.info("Renamed " + from + " to " + to);
+        renamed = true;
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+    }
+    refresh_library();
+    return renamed;
+}
+
+bool Session::duplicate(const std::string& from, const std::string& to) {
+    bool duplicated = false;
+    try {
+        library_.duplicate(from, to);
+        log_.info("Duplicated " + from + " as " + to);
+        duplicated = true;
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+    }
+    refresh_library();
+    return duplicated;
+}
+
+bool Session::remove(const std::string& name) {
+    bool removed = false;
+    try {
+        library_.remove(name);
+        if (library_name_ == name) {
+            // The shipped preset it shadowed (if any) is not this work: it has no file now.
+            library_name_.clear();
+            document_.set_file({}, document_.name());
+        }
+        log_.info("Deleted " + name + " (kept as a .bak file)");
+        removed = true;
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+    }
+    refresh_library();
+    return removed;
+}
+
+std::optional<std::string> Session::apply(const std::string& name, PresetPart part) {
+    try {
+        std::vector<std::string> warnings;
+        const std::filesystem::path file = library_.resolve(name);
+        const Preset preset = found_from(load_preset(file, &warnings), file);
+        for (const std::string& w : warnings) log_.error("warning: " + w);
+        Model& model = document_.model();
+        Model applied = model;
+        apply_preset(preset, applied);
+        if (part != PresetPart::scene) model.material = applied.material;
+        if (part != PresetPart::material) model.scene = applied.scene;
+        const char* named = part == PresetPart::both ? "" : part == PresetPart::material ? " (material)" : " (scene)";
+        return "apply " + name + named;
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+        refresh_library();
+        return std::nullopt;
+    }
+}
+
+std::optional<Material> Session::compare_material(const std::string& name) {
+    try {
+        return library_.load(name).material.value_or(Material{});
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+        return std::nullopt;
+    }
+}
+
+}  // namespace shadelab::editor
