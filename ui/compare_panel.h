@@ -20,7 +20,8 @@ struct CompareState {
 };
 
 // `presets` names the materials that can be compared against; choosing one
-// sets state.preset_name, and the editor loads its material.
+// sets state.preset_name and drops preset_material; the session
+// (editor/session/session.h) then reads the preset's material.
 void compare_panel(CompareState& state, const std::vector<std::string>& presets);
 
 }  // namespace shadelab::ui

@@ -1,6 +1,6 @@
 // Presets: the shipped and user libraries with thumbnails, search, apply,
-// and the library operations. The panel only asks; the editor does the file
-// work (core/library/preset_library.h) and reports the outcome in its log.
+// and the library operations. The panel only asks; the editor's session does
+// the file work (editor/session/session.h) and reports the outcome in its log.
 #pragma once
 
 #include "core/library/preset_library.h"
