@@ -6,17 +6,25 @@ SHELL := /bin/bash
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
 
-# Debian packages the build and the tests need.
-PACKAGES := build-essential cmake ninja-build pkg-config git \
-  libglm-dev nlohmann-json3-dev libopenimageio-dev openimageio-tools libcli11-dev libfmt-dev \
+# Debian packages building and running need (help2man writes the man pages at build time).
+PACKAGES := build-essential cmake ninja-build pkg-config \
+  libglm-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev \
   libtinygltf-dev libtinyobjloader-dev libimgui-dev libglfw3-dev libgl-dev fonts-dejavu-core \
-  libgtest-dev libgmock-dev libbenchmark-dev libosmesa6-dev
-TEST_PACKAGES := xvfb xauth xdotool imagemagick clang libclang-rt-14-dev
+  help2man
+# The tests: GoogleTest, Xvfb and its drivers, clang for libFuzzer, man for the man
+# pages, dpkg-shlibdeps (dpkg-dev) for the package test.
+TEST_PACKAGES := libgtest-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev
+# bench/: Google Benchmark and OSMesa (the llvmpipe reference).
+BENCH_PACKAGES := libbenchmark-dev libosmesa6-dev
+# make deb: dpkg-shlibdeps (dpkg-dev) computes Depends; lintian checks the package.
+DEB_PACKAGES := dpkg-dev lintian
+# make install: where to. DESTDIR, when set, is prepended (staged installs).
+PREFIX ?= /usr/local
 # Node.js runs the independent checkers (Ajv, the Khronos glTF validator); take
 # Debian's only where the machine has no node of its own.
 NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
 
-.PHONY: all deps test-deps test-packages build run test test-release test-asan test-tsan test-fuzz tsan fuzz debug bench clean
+.PHONY: all deps test-deps test-packages bench-deps deb-deps build run install deb test test-release test-asan test-tsan test-fuzz tsan fuzz debug bench clean
 
 # ThreadSanitizer covers the code that runs on worker threads.
 TSAN_TARGETS := core_tests
@@ -59,6 +67,9 @@ test-deps: deps test-packages $(NPM_STAMPS)
 test-packages: deps
 	$(call apt_install,$(TEST_PACKAGES) $(NODE_PACKAGES))
 
+bench-deps: deps
+	$(call apt_install,$(BENCH_PACKAGES))
+
 %/node_modules/.package-lock.json: %/package.json %/package-lock.json | test-packages
 	cd $* && npm ci --no-audit --no-fund --loglevel=error
 	touch $@
@@ -72,6 +83,18 @@ build: deps build/release/build.ninja
 run: build
 	./build/release/editor/shadelab
 
+# The release build into $(DESTDIR)$(PREFIX) (docs/install.md).
+install: build
+	DESTDIR="$(DESTDIR)" cmake --install build/release --prefix "$(PREFIX)"
+
+deb-deps: deps
+	$(call apt_install,$(DEB_PACKAGES))
+
+# A Debian package of the release build in build/release (CPack), then lintian's view of it.
+deb: build deb-deps
+	cd build/release && cpack -G DEB
+	lintian --info build/release/shadelab_*.deb || true
+
 test: export SHADELAB_REQUIRE_NODE_TOOLS = 1
 test: test-deps
 	$(MAKE) --no-print-directory test-release
@@ -79,15 +102,20 @@ test: test-deps
 	$(MAKE) --no-print-directory test-tsan
 	$(MAKE) --no-print-directory test-fuzz FUZZ_SECONDS=20
 
+# Configured again: packages installed since the last configure (GoogleTest,
+# Google Benchmark) are found only then.
 test-release: $(NPM_STAMPS) build/release/build.ninja
+	cmake --preset release > /dev/null
 	cmake --build --preset release -j $(JOBS)
 	ctest --preset release -j $(JOBS)
 
 test-asan: $(NPM_STAMPS) build/asan/build.ninja
+	cmake --preset asan > /dev/null
 	$(NO_ASLR) cmake --build --preset asan -j $(JOBS)
 	$(NO_ASLR) ctest --preset asan -j $(JOBS)
 
 test-tsan: build/tsan/build.ninja
+	cmake --preset tsan > /dev/null
 	$(NO_ASLR) cmake --build --preset tsan -j $(JOBS) --target $(TSAN_TARGETS)
 	$(NO_ASLR) ctest --preset tsan -j $(JOBS) -R '$(TSAN_TESTS)'
 
@@ -103,7 +131,8 @@ fuzz: test-deps
 
 # The benchmarks of docs/BENCHMARKS.md (release build; never run by `make test`):
 # our renderer and Mesa's llvmpipe on the same scenes, then the 2048^2 peak memory.
-bench: deps build/release/build.ninja
+bench: bench-deps build/release/build.ninja
+	cmake --preset release > /dev/null
 	cmake --build --preset release -j $(JOBS) --target shadelab_bench shadelab_peak_memory
 	./build/release/bench/shadelab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 	  --summary=build/release/bench/summary.md $(BENCH_ARGS)

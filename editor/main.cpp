@@ -1,6 +1,7 @@
 // shadelab: the material editor, and the same renderer on the command line.
 // With a subcommand it runs headless; with none it opens the editor.
 #include "editor/cli/commands.h"
+#include "editor/cli/install_options.h"
 
 #ifdef SHADELAB_HAS_GUI
 #include "editor/app.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     add_import_command(app, exit_code);
     add_export_command(app, exit_code);
     add_export_mtl_command(app, exit_code);
+    add_install_options(app);
 #ifdef SHADELAB_HAS_GUI
     shadelab::editor::AppOptions editor;
     std::string size;

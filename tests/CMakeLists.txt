@@ -59,3 +59,6 @@ if(SHADELAB_GUI)
   # One X server at a time keeps them quick and steady on 2 cores.
   gtest_discover_tests(e2e_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
 endif()
+
+# The installation: install, relocate, man pages, completion, package (docs/install.md).
+add_subdirectory(install)

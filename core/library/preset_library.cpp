@@ -135,9 +135,61 @@ fs::path user_library_dir(const char* xdg_data_home, const char* home) {
 
 fs::path default_user_library_dir() { return user_library_dir(std::getenv("XDG_DATA_HOME"), std::getenv("HOME")); }
 
+#ifndef SHADELAB_PRESETS_FROM_EXE
+#define SHADELAB_PRESETS_FROM_EXE "../share/shadelab/presets"
+#endif
+
+namespace {
+
+bool is_existing_folder(const fs::path& path) {
+    std::error_code ec;
+    return fs::is_directory(path, ec);
+}
+
+// True when `path` lies inside `folder` (both absolute and normalised).
+[[maybe_unused]] bool is_inside(const fs::path& path, const fs::path& folder) {
+    const auto [end, _] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
+    return end == folder.end();
+}
+
+}  // namespace
+
+std::vector<ShippedPresetsCandidate> shipped_presets_search(const char* presets_dir_env, const fs::path& exe) {
+    std::vector<ShippedPresetsCandidate> search;
+    const auto add = [&](std::string origin, fs::path path) {
+        const bool exists = is_existing_folder(path);
+        search.push_back({std::move(origin), std::move(path), exists});
+    };
+    if (presets_dir_env && *presets_dir_env) {
+        add("SHADELAB_PRESETS_DIR", presets_dir_env);
+        return search;
+    }
+    if (!exe.empty()) add("installed", (exe.parent_path() / SHADELAB_PRESETS_FROM_EXE).lexically_normal());
+    // A moved or installed binary must not find the tree it was built from: the
+    // source tree is for a binary still in its build tree.
+#ifdef SHADELAB_BUILD_DIR
+    const bool in_build_tree = exe.empty() || is_inside(exe.lexically_normal(), fs::path(SHADELAB_BUILD_DIR).lexically_normal());
+#else
+    const bool in_build_tree = true;  // a build that does not say where its tree is
+#endif
+    if (in_build_tree) add("source tree", fs::path(SHADELAB_SOURCE_DIR) / "presets");
+    return search;
+}
+
+fs::path choose_shipped_presets_dir(const std::vector<ShippedPresetsCandidate>& search) {
+    for (const ShippedPresetsCandidate& c : search)
+        if (c.exists) return c.path;
+    return search.empty() ? fs::path() : search.front().path;
+}
+
+fs::path current_executable() {
+    std::error_code ec;
+    fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path() : exe;
+}
+
 fs::path default_shipped_presets_dir() {
-    if (const char* dir = std::getenv("SHADELAB_PRESETS_DIR"); dir && *dir) return dir;
-    return fs::path(SHADELAB_SOURCE_DIR) / "presets";
+    return choose_shipped_presets_dir(shipped_presets_search(std::getenv("SHADELAB_PRESETS_DIR"), current_executable()));
 }
 
 PresetLibrary::PresetLibrary(fs::path shipped_dir, fs::path user_dir)

@@ -62,7 +62,29 @@ public:
 std::filesystem::path user_library_dir(const char* xdg_data_home, const char* home);
 // The same, from this process's environment.
 std::filesystem::path default_user_library_dir();
-// The shipped presets: $SHADELAB_PRESETS_DIR if set, else the source tree's presets/.
+
+// One place the shipped presets are looked for (docs/install.md).
+struct ShippedPresetsCandidate {
+    std::string origin;  // "SHADELAB_PRESETS_DIR", "installed" or "source tree"
+    std::filesystem::path path;
+    bool exists = false;
+};
+
+// Where the shipped presets are looked for, in order. `presets_dir_env` is
+// $SHADELAB_PRESETS_DIR (nullptr when unset): set and not empty, it is the only
+// place, an explicit choice that wins even when it does not exist. Otherwise
+// <exe dir>/../share/shadelab/presets (an installed, possibly moved, binary),
+// then the source tree's presets/, offered only to a binary inside the build
+// tree it was built in. `exe` is this program's file, empty when unknown.
+std::vector<ShippedPresetsCandidate> shipped_presets_search(const char* presets_dir_env,
+                                                            const std::filesystem::path& exe);
+// The folder that search settles on: the first candidate that exists, or the
+// first one when none does (so that messages name where they looked).
+std::filesystem::path choose_shipped_presets_dir(const std::vector<ShippedPresetsCandidate>& search);
+// This process's executable (/proc/self/exe), empty when it cannot be read.
+std::filesystem::path current_executable();
+// The shipped presets of this process: choose_shipped_presets_dir() over the
+// search from its environment and executable.
 std::filesystem::path default_shipped_presets_dir();
 
 class PresetLibrary {

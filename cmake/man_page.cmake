@@ -1,0 +1,68 @@
+# Writes one man page from the executable's own --help (cmake -P, at build
+# time; cmake/install.cmake runs it): shadelab(1) when SUBCOMMAND is empty, else
+# shadelab-SUBCOMMAND(1), whose NAME line is the subcommand's own description and
+# which carries the --help of each of its subcommands (shadelab preset list, ...).
+# Variables: EXE HELP2MAN GZIP SUBCOMMAND VERSION INCLUDE OUTPUT_DIR.
+cmake_minimum_required(VERSION 3.25)
+
+execute_process(COMMAND ${EXE} --completion-listing=commands OUTPUT_VARIABLE listing RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${EXE} --completion-listing=commands failed")
+endif()
+string(REPLACE ";" "," listing "${listing}")
+string(REPLACE "\n" ";" records "${listing}")
+
+set(extra ${OUTPUT_DIR}/${SUBCOMMAND}.h2m)
+file(READ ${INCLUDE} include_text)
+if(SUBCOMMAND STREQUAL "")
+  set(page shadelab)
+  set(args "--name=a Phong / Blinn-Phong material editor with a CPU renderer")
+else()
+  set(page shadelab-${SUBCOMMAND})
+  set(description "")
+  set(children "")
+  foreach(record IN LISTS records)
+    string(REPLACE "\t" ";" fields "${record}")
+    list(LENGTH fields n)
+    if(n LESS 2)
+      continue()
+    endif()
+    list(GET fields 0 kind)
+    list(GET fields 1 path)
+    if(NOT kind STREQUAL "command")
+      continue()
+    endif()
+    if(path STREQUAL SUBCOMMAND AND n GREATER 2)
+      list(GET fields 2 description)
+    elseif(path MATCHES "^${SUBCOMMAND} ([^ ]+)$")
+      list(APPEND children ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  if(description STREQUAL "")
+    message(FATAL_ERROR "${EXE} has no subcommand ${SUBCOMMAND}")
+  endif()
+  set(args "--name=${description}" "--help-option=${SUBCOMMAND} --help" "--version-string=${page} ${VERSION}")
+  if(children)
+    string(APPEND include_text "\n[SUBCOMMANDS]\n")
+    foreach(child IN LISTS children)
+      execute_process(COMMAND ${EXE} ${SUBCOMMAND} ${child} --help OUTPUT_VARIABLE help)
+      # Roff reads a leading "." or "'" as a request, and "\" as an escape.
+      string(REPLACE "\\" "\\e" help "${help}")
+      string(REGEX REPLACE "(^|\n)([.'])" "\\1\\\\&\\2" help "${help}")
+      string(APPEND include_text ".SS \"shadelab ${SUBCOMMAND} ${child}\"\n.nf\n${help}.fi\n")
+    endforeach()
+  endif()
+endif()
+file(WRITE ${extra} "${include_text}")
+
+execute_process(
+  COMMAND ${HELP2MAN} --no-info --section=1 --source=Shadelab ${args} --include=${extra}
+          --output=${OUTPUT_DIR}/${page}.1 ${EXE}
+  RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "help2man failed for ${page}(1)")
+endif()
+execute_process(COMMAND ${GZIP} -9 -n -f -k ${OUTPUT_DIR}/${page}.1 RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "gzip failed for ${page}(1)")
+endif()
