@@ -63,3 +63,6 @@ endif()
 # The house's include rules (docs/architecture.md): no compiler, no window.
 add_test(NAME ArchitectureIncludes
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.py ${PROJECT_SOURCE_DIR})
+
+# The installation: install, relocate, man pages, completion, package (docs/install.md).
+add_subdirectory(install)
