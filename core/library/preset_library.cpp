@@ -335,4 +335,11 @@ void PresetLibrary::remove(std::string_view name) const {
     if (ec) throw LibraryError("cannot delete preset " + quoted(name) + ": " + ec.message());
 }
 
+std::filesystem::path settings_dir() {
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "shadelab";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return std::filesystem::path(home) / ".config" / "shadelab";
+    return std::filesystem::temp_directory_path() / "shadelab";
+}
+
 }  // namespace shadelab

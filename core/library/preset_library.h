@@ -63,6 +63,11 @@ std::filesystem::path user_library_dir(const char* xdg_data_home, const char* ho
 // The same, from this process's environment.
 std::filesystem::path default_user_library_dir();
 
+// The editor's settings and autosave folder: $XDG_CONFIG_HOME/shadelab, else
+// ~/.config/shadelab, else a folder in the temporary directory. Only names it:
+// the editor creates it, `--paths` only looks.
+std::filesystem::path settings_dir();
+
 // One place the shipped presets are looked for (docs/install.md).
 struct ShippedPresetsCandidate {
     std::string origin;  // "SHADELAB_PRESETS_DIR", "installed" or "source tree"

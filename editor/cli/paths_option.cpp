@@ -19,14 +19,6 @@ const char* state(const fs::path& path) {
     return fs::is_directory(path, ec) ? "exists" : "missing";
 }
 
-// The editor's settings and autosave folder, as editor/session/settings.cpp
-// chooses it (without creating it: --paths only looks).
-fs::path settings_directory() {
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return fs::path(xdg) / "shadelab";
-    if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".config" / "shadelab";
-    return fs::temp_directory_path() / "shadelab";
-}
-
 }  // namespace
 
 void print_paths(std::ostream& out) {
@@ -57,7 +49,7 @@ void print_paths(std::ostream& out) {
         row("user library", "none", e.what());
     }
     out << "editor settings and autosave:\n";
-    const fs::path settings = settings_directory();
+    const fs::path settings = settings_dir();
     row("settings", settings.string(), state(settings));
 }
 

@@ -1,6 +1,7 @@
 #include "editor/session/settings.h"
 
 #include "core/formats/atomic_file.h"
+#include "core/library/preset_library.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -32,15 +33,7 @@ bool parse_int(const std::string& text, int min, int max, int& out) {
 }  // namespace
 
 std::filesystem::path config_directory() {
-    std::filesystem::path dir;
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) {
-        dir = xdg;
-    } else if (const char* home = std::getenv("HOME"); home && *home) {
-        dir = std::filesystem::path(home) / ".config";
-    } else {
-        dir = std::filesystem::temp_directory_path();
-    }
-    dir /= "shadelab";
+    const std::filesystem::path dir = settings_dir();
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     return dir;
