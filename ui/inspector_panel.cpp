@@ -22,9 +22,9 @@ void row(const char* name, const char* help, const char* format, ...) {
     va_end(args);
 }
 
-void vec_row(const char* name, const char* help, vec3 v) { row(name, help, "(%.4f, %.4f, %.4f)", v.x, v.y, v.z); }
+void vec_row(const char* name, const char* help, glm::vec3 v) { row(name, help, "(%.4f, %.4f, %.4f)", v.x, v.y, v.z); }
 
-void colour_row(const char* name, const char* help, vec3 v) {
+void colour_row(const char* name, const char* help, glm::vec3 v) {
     vec_row(name, help, v);
     ImGui::SameLine();
     const ImVec4 c(std::clamp(v.x, 0.0f, 1.0f), std::clamp(v.y, 0.0f, 1.0f), std::clamp(v.z, 0.0f, 1.0f), 1.0f);
@@ -40,7 +40,7 @@ void inspector_panel(const std::optional<PixelProbe>& probe, const Scene& scene,
     }
     ImGui::Text("pixel (%d, %d)", probe->x, probe->y);
     if (!probe->hit) {
-        const vec3 bg(scene.render.background);
+        const glm::vec3 bg(scene.render.background);
         ImGui::Text("background (%.3f, %.3f, %.3f)", bg.x, bg.y, bg.z);
         return;
     }
@@ -86,7 +86,7 @@ void inspector_panel(const std::optional<PixelProbe>& probe, const Scene& scene,
     }
 
     ImGui::Separator();
-    const vec3 shown = glm::clamp(probe->radiance * display_scale, 0.0f, 1.0f);
+    const glm::vec3 shown = glm::clamp(probe->radiance * display_scale, 0.0f, 1.0f);
     if (ImGui::BeginTable("sum", 2, flags)) {
         ImGui::TableSetupColumn("term", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 5.5f);
         ImGui::TableSetupColumn("value");

@@ -11,12 +11,6 @@ namespace shadelab {
 
 namespace {
 
-// As the renderer: a unit vector, or `fallback` where v has no usable length.
-vec3 unit_or(vec3 v, vec3 fallback) {
-    const float len = glm::length(v);
-    return len > 0.0f && std::isfinite(len) ? v / len : fallback;
-}
-
 // The scene's light index of each enabled light (prepare_shading skips disabled ones).
 std::vector<std::size_t> enabled_lights(const Scene& scene) {
     std::vector<std::size_t> index;
@@ -81,11 +75,11 @@ PixelProbe probe_pixel(const Material& material, const Scene& scene, const Mesh&
     if (probe.shading == Shading::flat) {
         // One evaluation at the centroid with the face normal.
         probe.position = (a + b + cc) / 3.0f;
-        probe.normal = unit_or(glm::cross(b - a, cc - a), mesh.normals[vertex[0]]);
+        probe.normal = normalize_or(glm::cross(b - a, cc - a), mesh.normals[vertex[0]]);
     } else {
         probe.position = bary.x * a + bary.y * b + bary.z * cc;
         const glm::vec3 n = bary.x * mesh.normals[vertex[0]] + bary.y * mesh.normals[vertex[1]] + bary.z * mesh.normals[vertex[2]];
-        probe.normal = unit_or(n, mesh.normals[vertex[0]]);
+        probe.normal = normalize_or(n, mesh.normals[vertex[0]]);
     }
     probe.view = view_direction(ctx, probe.position);
 

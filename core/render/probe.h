@@ -26,8 +26,8 @@ struct LightContribution {
     // What this light adds to the displayed radiance. Phong and flat shading:
     // terms.diffuse and terms.specular. Gouraud: the vertex values
     // interpolated across the triangle, as the renderer does.
-    vec3 diffuse{0.0f};
-    vec3 specular{0.0f};
+    glm::vec3 diffuse{0.0f};
+    glm::vec3 specular{0.0f};
 };
 
 struct PixelProbe {
@@ -35,13 +35,13 @@ struct PixelProbe {
     int x = 0, y = 0;          // the pixel, row 0 at the top
     std::uint32_t triangle = 0;
     Shading shading = Shading::phong;
-    vec3 position{0.0f};       // P: the interpolated (flat: centroid) surface point
-    vec3 normal{0.0f};         // N, unit
-    vec3 view{0.0f};           // V, unit, from P to the viewer
-    vec3 barycentric{0.0f};    // within the source triangle
-    vec3 ambient{0.0f};        // La ka
+    glm::vec3 position{0.0f};       // P: the interpolated (flat: centroid) surface point
+    glm::vec3 normal{0.0f};         // N, unit
+    glm::vec3 view{0.0f};           // V, unit, from P to the viewer
+    glm::vec3 barycentric{0.0f};    // within the source triangle
+    glm::vec3 ambient{0.0f};        // La ka
     std::vector<LightContribution> lights;  // enabled lights only, in scene order
-    vec3 radiance{0.0f};       // ambient + sum of diffuse + specular: the pixel before overflow
+    glm::vec3 radiance{0.0f};       // ambient + sum of diffuse + specular: the pixel before overflow
 };
 
 // Probes pixel (x, y) of the image render(material, scene, mesh) produces at

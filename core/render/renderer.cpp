@@ -3,12 +3,9 @@
 #include "core/model/camera.h"
 #include "core/render/thread_pool.h"
 
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 #include <atomic>
 #include <cfloat>
-#include <cmath>
 #include <functional>
 
 namespace shadelab {
@@ -39,11 +36,6 @@ std::size_t grain_for(std::size_t n, std::size_t workers, std::size_t largest) {
     return std::clamp<std::size_t>(chunk_count(n, 4 * workers), 256, largest);
 }
 
-glm::vec3 unit_or(glm::vec3 v, glm::vec3 fallback) {
-    const float len = glm::length(v);
-    return len > 0.0f && std::isfinite(len) ? v / len : fallback;
-}
-
 }  // namespace
 
 const Image& Renderer::render(const Material& material, const Scene& scene, const Mesh& mesh) {
@@ -51,8 +43,6 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     const int width = settings.width, height = settings.height;
     prepare_shading(material, scene, ctx_);
     const Projection projection = make_projection(scene.camera, width, height);
-    const std::size_t vertex_count = mesh.positions.size();
-    const std::size_t triangle_count = mesh.triangle_count();
 
     // Buffers resized in place (every pixel is written below): a vector keeps its
     // capacity, so going back to an earlier, larger size (the editor's coarse and
@@ -65,51 +55,49 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     scratch_.resize(workers);
     for (BandScratch& s : scratch_) {
         s.depth.resize(std::size_t(kBandRows) * width + kSpanLanes);
-        s.varying.resize(kMaxVaryings * s.depth.size());
+        s.varying.resize(Varyings::kMax * s.depth.size());
     }
 
-    // Vertex stage: each vertex projected and snapped to pixels once, and Gouraud's lighting at each vertex.
+    switch (settings.shading) {
+    case Shading::flat: render_with(flat_, mesh, settings, projection); break;
+    case Shading::gouraud: render_with(gouraud_, mesh, settings, projection); break;
+    case Shading::phong: render_with(phong_, mesh, settings, projection); break;
+    }
+    return radiance_;
+}
+
+template <class Model>
+void Renderer::render_with(Model& model, const Mesh& mesh, const RenderSettings& settings, const Projection& projection) {
+    const int width = settings.width, height = settings.height;
+    const std::size_t vertex_count = mesh.positions.size();
+    const std::size_t triangle_count = mesh.triangle_count();
+    const std::size_t workers = scratch_.size();
+    model.begin_frame(mesh);
+
+    // Vertex stage: each vertex projected and snapped to pixels once, and the model's
+    // work at the vertices (Gouraud: the equation).
     screen_.resize(vertex_count);
-    const bool gouraud = settings.shading == Shading::gouraud;
-    if (gouraud) vertex_radiance_.resize(vertex_count);
     const std::size_t vertex_grain = grain_for(vertex_count, workers, kMaxVertexGrain);
     parallel(pool_, chunk_count(vertex_count, vertex_grain), [&](std::size_t chunk) {
         const std::size_t begin = chunk * vertex_grain, end = std::min(vertex_count, begin + vertex_grain);
         for (std::size_t v = begin; v < end; ++v) {
             screen_[v] = project_vertex(projection.to_clip(mesh.positions[v]), width, height);
         }
-        if (!gouraud) return;
-        ShadingBatch batch;
-        for (std::size_t first = begin; first < end; first += ShadingBatch::kCapacity) {
-            batch.count = 0;
-            const std::size_t last = std::min(end, first + ShadingBatch::kCapacity);
-            for (std::size_t v = first; v < last; ++v) batch.push(mesh.positions[v], mesh.normals[v]);
-            illuminate_batch(ctx_, batch);
-            for (std::size_t v = first; v < last; ++v) vertex_radiance_[v] = batch.radiance(int(v - first));
-        }
+        model.vertex(ctx_, mesh, begin, end);
     });
 
-    // Primitive stage: clip, project and cull each triangle; flat shading's one
-    // evaluation per polygon at its centroid with the face normal. Each chunk of
-    // triangles then bins its screen triangles into bands of rows, so that bands
-    // can be drawn in parallel.
+    // Primitive stage: clip, project and cull each triangle, and the model's work on each
+    // that remains (flat: the equation at its centroid). Each chunk of triangles then bins
+    // its screen triangles into bands of rows, so that bands can be drawn in parallel.
     const std::size_t triangle_grain = grain_for(triangle_count, workers, kMaxTriangleGrain);
     const std::size_t triangle_chunks = chunk_count(triangle_count, triangle_grain);
     const std::size_t band_count = chunk_count(std::size_t(height), kBandRows);
     if (chunks_.size() < triangle_chunks) chunks_.resize(triangle_chunks);
     chunk_count_ = triangle_chunks;
-    if (settings.shading == Shading::flat) face_radiance_.resize(triangle_count);
     parallel(pool_, triangle_chunks, [&](std::size_t chunk) {
         std::vector<ScreenTriangle>& out = chunks_[chunk].triangles;
         out.clear();
-        // Flat shading lights the faces in batches, as Phong does its pixels.
-        ShadingBatch faces;
-        std::uint32_t face_of[ShadingBatch::kCapacity];
-        const auto light_faces = [&] {
-            illuminate_batch(ctx_, faces);
-            for (int i = 0; i < faces.count; ++i) face_radiance_[face_of[i]] = faces.radiance(i);
-            faces.count = 0;
-        };
+        typename Model::Primitives primitives;
         const std::size_t end = std::min(triangle_count, (chunk + 1) * triangle_grain);
         for (std::size_t t = chunk * triangle_grain; t < end; ++t) {
             const std::uint32_t* index = &mesh.indices[3 * t];
@@ -123,16 +111,9 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
                                            projection.to_clip(mesh.positions[index[2]])};
                 setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, out);
             }
-            if (out.size() == before) continue;
-            if (settings.shading == Shading::flat) {
-                const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
-                const glm::vec3 face_normal = unit_or(glm::cross(b - a, c - a), mesh.normals[index[0]]);
-                face_of[faces.count] = static_cast<std::uint32_t>(t);
-                faces.push((a + b + c) / 3.0f, face_normal);
-                if (faces.count == ShadingBatch::kCapacity) light_faces();
-            }
+            if (out.size() != before) model.primitive(ctx_, mesh, static_cast<std::uint32_t>(t), primitives);
         }
-        if (faces.count > 0) light_faces();
+        model.end_primitives(ctx_, primitives);
         std::vector<std::vector<const ScreenTriangle*>>& bins = chunks_[chunk].bins;
         if (bins.size() < band_count) bins.resize(band_count);
         for (std::size_t b = 0; b < band_count; ++b) bins[b].clear();
@@ -145,36 +126,9 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     parallel(pool_, workers, [&](std::size_t worker) {
         for (std::size_t band; (band = next_band++) < band_count;) {
             const int row_begin = static_cast<int>(band) * kBandRows;
-            draw_band(row_begin, std::min(height, row_begin + kBandRows), mesh, settings, scratch_[worker]);
+            draw_band(model, row_begin, std::min(height, row_begin + kBandRows), mesh, settings, scratch_[worker]);
         }
     });
-    return radiance_;
-}
-
-void Renderer::setup_varyings(const ScreenTriangle& t, Varyings& v, const Mesh& mesh,
-                              const RenderSettings& settings) const {
-    const std::uint32_t* vertex = &mesh.indices[3 * t.source];
-    if (settings.shading == Shading::flat) {
-        const glm::vec3 face = face_radiance_[t.source];
-        for (int c = 0; c < 3; ++c) v.base[c] = face[c], v.d1[c] = v.d2[c] = 0.0f;
-        return;
-    }
-    const int attributes = settings.shading == Shading::phong ? 2 : 1;
-    for (int a = 0; a < attributes; ++a) {
-        const std::vector<glm::vec3>& values =
-            settings.shading == Shading::gouraud ? vertex_radiance_ : a == 0 ? mesh.positions : mesh.normals;
-        glm::vec3 at[3];  // the attribute at each screen vertex, from the source triangle's vertices
-        for (int k = 0; k < 3; ++k) {
-            const glm::vec3 b = t.source_bary[k];
-            at[k] = b.x * values[vertex[0]] + b.y * values[vertex[1]] + b.z * values[vertex[2]];
-            if (settings.perspective_correct) at[k] *= t.inv_w[k];
-        }
-        for (int c = 0; c < 3; ++c) {
-            v.base[3 * a + c] = at[0][c];
-            v.d1[3 * a + c] = at[1][c] - at[0][c];
-            v.d2[3 * a + c] = at[2][c] - at[0][c];
-        }
-    }
 }
 
 namespace {
@@ -221,7 +175,10 @@ template <bool kNormal, int kLanes>
                     const float ny = b4 + l1 * e4 + l2 * f4;
                     const float nz = b5 + l1 * e5 + l2 * f5;
                     const float n2 = nx * nx + ny * ny + nz * nz;
-                    const bool vanished = !(n2 > 0.0f && n2 <= FLT_MAX);  // the normals cancelled out
+                    // The normals cancelled out. Not has_direction's threshold: this normal carries
+                    // the factor 1/w, so a short one may still have its direction, and the batch's
+                    // renormalisation needs only a positive, finite length.
+                    const bool vanished = !(n2 > 0.0f && n2 <= FLT_MAX);
                     o3[i] = vanished ? fallback_normal.x : nx;
                     o4[i] = vanished ? fallback_normal.y : ny;
                     o5[i] = vanished ? fallback_normal.z : nz;
@@ -233,103 +190,79 @@ template <bool kNormal, int kLanes>
 
 }  // namespace
 
-template <bool kPhong>
-[[gnu::always_inline]] inline void Renderer::visibility_pass(int row_begin, int row_end, const Mesh& mesh,
-                                                             const RenderSettings& settings, BandScratch& s) const {
+template <class Model>
+[[gnu::always_inline]] inline void Renderer::visibility_pass(const Model& model, int row_begin, int row_end,
+                                                             const Mesh& mesh, const RenderSettings& settings,
+                                                             BandScratch& s) const {
     const int width = radiance_.width;
     const std::size_t band = std::size_t(row_begin / kBandRows);
     for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
         for (const ScreenTriangle* triangle : chunks_[chunk].bins[band]) {
             Varyings v;
             bool ready = false;
-            glm::vec3 fallback_normal(0.0f);
             rasterize_spans(*triangle, row_begin, row_end, [&](const Span& span) {
                 if (!ready) {
-                    setup_varyings(*triangle, v, mesh, settings);
-                    // Phong, where the interpolated normals cancel out: the first vertex's normal.
-                    if (kPhong) fallback_normal = mesh.normals[mesh.indices[3 * triangle->source]];
+                    model.varyings(*triangle, mesh, settings.perspective_correct, v);
                     ready = true;
                 }
                 const std::size_t row = std::size_t(span.y - row_begin) * width + span.x;
-                draw_span<kPhong, kSpanLanes>(span, v.base, v.d1, v.d2, fallback_normal, s.depth.data(), s.varying.data(),
-                                              s.depth.size(), row);
+                draw_span<Model::kNormal, kSpanLanes>(span, v.base, v.d1, v.d2, v.fallback_normal, s.depth.data(),
+                                                      s.varying.data(), s.depth.size(), row);
             });
         }
     }
 }
 
-SHADELAB_MULTIVERSIONED
-void Renderer::draw_band(int row_begin, int row_end, const Mesh& mesh, const RenderSettings& settings, BandScratch& s) {
+template <class Model>
+SHADELAB_MULTIVERSIONED void Renderer::draw_band(const Model& model, int row_begin, int row_end, const Mesh& mesh,
+                                                 const RenderSettings& settings, BandScratch& s) {
     const int width = radiance_.width;
     const std::size_t first = std::size_t(row_begin) * width;
     const std::size_t pixels = std::size_t(row_end - row_begin) * width;
     const std::size_t stride = s.depth.size();  // floats per band array
     float* const depth = s.depth.data();
-    float* const varying = s.varying.data();
     std::fill(depth, depth + pixels, 0.0f);
 
     // Visibility pass: the z-buffer, and the nearest triangle's varyings at each pixel,
     // over the band's triangles in mesh order.
-    const bool phong = settings.shading == Shading::phong;
-    if (phong)
-        visibility_pass<true>(row_begin, row_end, mesh, settings, s);
-    else
-        visibility_pass<false>(row_begin, row_end, mesh, settings, s);
+    visibility_pass(model, row_begin, row_end, mesh, settings, s);
     std::copy(depth, depth + pixels, depth_.data() + first);
 
-    // Shading pass: the shading model once at each visible pixel, from its varyings,
-    // divided by 1/w where they are perspective-correct planes.
+    // Shading pass: the model's fragment at each visible pixel, the background elsewhere.
+    BandVaryings band;
+    band.depth = depth;
+    for (int i = 0; i < Varyings::kMax; ++i) band.v[i] = s.varying.data() + i * stride;
     const glm::vec3 background(settings.background);
     glm::vec3* const out = radiance_.pixels.data() + first;
-    const float* const v0 = varying;
-    const float* const v1 = varying + stride;
-    const float* const v2 = varying + 2 * stride;
-    if (!phong) {
-        // flat: the face's radiance; Gouraud: the interpolated vertex radiance.
-        const bool divide = settings.perspective_correct && settings.shading == Shading::gouraud;
-        for (std::size_t k = 0; k < pixels; ++k) {
-            const float scale = divide ? 1.0f / depth[k] : 1.0f;
-            out[k] = depth[k] > 0.0f ? glm::vec3(v0[k], v1[k], v2[k]) * scale : background;
-        }
-        return;
-    }
-    // Phong shading: the interpolated position and normal (renormalised in the batch), and
-    // the full equation per pixel, in batches filled from each row's runs of covered
-    // pixels. The normal's scale does not matter, so it skips the division by 1/w.
-    const float* const v3 = varying + 3 * stride;
-    const float* const v4 = varying + 4 * stride;
-    const float* const v5 = varying + 5 * stride;
     const bool perspective = settings.perspective_correct;
-    ShadingBatch& batch = s.batch;
-    batch.count = 0;
-    s.run_count = 0;
-    for (std::size_t k = 0; k < pixels;) {
-        // A run of background pixels, then a run of covered ones [k, end).
-        std::size_t end = k;
-        while (end < pixels && !(depth[end] > 0.0f)) ++end;
-        std::fill(out + k, out + end, background);
-        k = end;
-        while (end < pixels && depth[end] > 0.0f) ++end;
-        // Into the batch, in pieces of what it has room for.
-        while (k < end) {
-            const int at = batch.count;
-            const int n = static_cast<int>(std::min<std::size_t>(end - k, std::size_t(ShadingBatch::kCapacity - at)));
-            for (int i = 0; i < n; ++i) {
-                const float to_world = perspective ? 1.0f / depth[k + i] : 1.0f;
-                batch.px[at + i] = v0[k + i] * to_world;
-                batch.py[at + i] = v1[k + i] * to_world;
-                batch.pz[at + i] = v2[k + i] * to_world;
-                batch.nx[at + i] = v3[k + i];
-                batch.ny[at + i] = v4[k + i];
-                batch.nz[at + i] = v5[k + i];
+    if constexpr (!Model::kBatched) {
+        for (std::size_t k = 0; k < pixels; ++k)
+            out[k] = depth[k] > 0.0f ? Model::fragment(band, k, perspective) : background;
+    } else {
+        // The equation at every pixel, in batches filled from each row's runs of covered pixels.
+        ShadingBatch& batch = s.batch;
+        batch.count = 0;
+        s.run_count = 0;
+        for (std::size_t k = 0; k < pixels;) {
+            // A run of background pixels, then a run of covered ones [k, end).
+            std::size_t end = k;
+            while (end < pixels && !(depth[end] > 0.0f)) ++end;
+            std::fill(out + k, out + end, background);
+            k = end;
+            while (end < pixels && depth[end] > 0.0f) ++end;
+            // Into the batch, in pieces of what it has room for.
+            while (k < end) {
+                const int at = batch.count;
+                const int n = static_cast<int>(std::min<std::size_t>(end - k, std::size_t(ShadingBatch::kCapacity - at)));
+                for (int i = 0; i < n; ++i) Model::fragment(band, k + i, perspective, batch, at + i);
+                s.runs[s.run_count++] = {static_cast<std::uint32_t>(first + k), at, n};
+                batch.count += n;
+                k += std::size_t(n);
+                if (batch.count == ShadingBatch::kCapacity) flush_batch(s);
             }
-            s.runs[s.run_count++] = {static_cast<std::uint32_t>(first + k), at, n};
-            batch.count += n;
-            k += std::size_t(n);
-            if (batch.count == ShadingBatch::kCapacity) flush_batch(s);
         }
+        flush_batch(s);
     }
-    flush_batch(s);
 }
 
 void Renderer::flush_batch(BandScratch& s) {

@@ -6,14 +6,7 @@
 namespace shadelab {
 
 namespace {
-vec3 to_float(const glm::dvec3& v) { return vec3(v); }
-
-// A unit vector, or `fallback` where v has no direction (zero length or not finite).
-vec3 normalize_or(vec3 v, vec3 fallback) {
-    const float len2 = glm::dot(v, v);
-    if (!(len2 > 1e-30f) || !std::isfinite(len2)) return fallback;
-    return v / std::sqrt(len2);
-}
+glm::vec3 to_float(const glm::dvec3& v) { return glm::vec3(v); }
 }  // namespace
 
 ShadingContext prepare_shading(const Material& material, const Scene& scene) {
@@ -29,7 +22,7 @@ void prepare_shading(const Material& material, const Scene& scene, ShadingContex
     ctx.specular_model = scene.render.specular_model;
     ctx.viewer = scene.render.viewer;
     ctx.eye = to_float(scene.camera.eye);
-    ctx.to_viewer = normalize_or(to_float(scene.camera.eye - scene.camera.target), vec3(0, 0, 1));
+    ctx.to_viewer = normalize_or(to_float(scene.camera.eye - scene.camera.target), glm::vec3(0, 0, 1));
     ctx.lights.clear();
     for (const Light& light : scene.lights) {
         if (!light.enabled) continue;
@@ -37,7 +30,7 @@ void prepare_shading(const Material& material, const Scene& scene, ShadingContex
         s.type = light.type;
         s.position = to_float(light.position);
         // A directional light travels along `direction`; L points the other way.
-        s.to_light = normalize_or(-to_float(light.direction), vec3(0, 1, 0));
+        s.to_light = normalize_or(-to_float(light.direction), glm::vec3(0, 1, 0));
         s.diffuse = to_float(light.intensity * light.diffuse * material.kd);
         s.specular = to_float(light.intensity * light.specular * material.ks);
         s.c1 = static_cast<float>(light.attenuation.c1);
@@ -54,36 +47,36 @@ float attenuation(float c1, float c2, float c3, float d) {
     return 1.0f / denominator;
 }
 
-vec3 halfway(vec3 l, vec3 v) {
+glm::vec3 halfway(glm::vec3 l, glm::vec3 v) {
     // H = (L + V) / |L + V|
-    return normalize_or(l + v, vec3(0.0f));
+    return normalize_or(l + v, glm::vec3(0.0f));
 }
 
-float specular_phong(vec3 n, vec3 l, vec3 v, float shininess) {
+float specular_phong(glm::vec3 n, glm::vec3 l, glm::vec3 v, float shininess) {
     if (glm::dot(n, l) <= 0.0f) return 0.0f;
     // (R.V)^n with R = 2 (N.L) N - L
     const float r_dot_v = glm::dot(reflect(n, l), v);
     return r_dot_v > 0.0f ? std::pow(r_dot_v, shininess) : 0.0f;
 }
 
-float specular_blinn_phong(vec3 n, vec3 l, vec3 v, float shininess) {
+float specular_blinn_phong(glm::vec3 n, glm::vec3 l, glm::vec3 v, float shininess) {
     if (glm::dot(n, l) <= 0.0f) return 0.0f;
     // (N.H)^n with H = (L + V) / |L + V|
     const float n_dot_h = glm::dot(n, halfway(l, v));
     return n_dot_h > 0.0f ? std::pow(n_dot_h, shininess) : 0.0f;
 }
 
-vec3 view_direction(const ShadingContext& ctx, vec3 p) {
+glm::vec3 view_direction(const ShadingContext& ctx, glm::vec3 p) {
     if (ctx.viewer == Viewer::infinite) return ctx.to_viewer;
     return normalize_or(ctx.eye - p, ctx.to_viewer);
 }
 
-LightTerms light_terms(const ShadingContext& ctx, const ShadingLight& light, vec3 p, vec3 n, vec3 v) {
+LightTerms light_terms(const ShadingContext& ctx, const ShadingLight& light, glm::vec3 p, glm::vec3 n, glm::vec3 v) {
     LightTerms t;
     if (light.type == LightType::directional) {
         t.l = light.to_light;
     } else {
-        const vec3 to_light = light.position - p;
+        const glm::vec3 to_light = light.position - p;
         t.distance = glm::length(to_light);
         // A light exactly at the shaded point has no direction: it lights the surface head-on.
         t.l = normalize_or(to_light, n);
@@ -105,10 +98,10 @@ LightTerms light_terms(const ShadingContext& ctx, const ShadingLight& light, vec
     return t;
 }
 
-vec3 illuminate(const ShadingContext& ctx, vec3 p, vec3 n) {
-    const vec3 v = view_direction(ctx, p);
+glm::vec3 illuminate(const ShadingContext& ctx, glm::vec3 p, glm::vec3 n) {
+    const glm::vec3 v = view_direction(ctx, p);
     // I = La ka + sum of f_att [ Ld kd (N.L) + Ls ks spec ]
-    vec3 radiance = ctx.ambient;
+    glm::vec3 radiance = ctx.ambient;
     for (const ShadingLight& light : ctx.lights) {
         const LightTerms t = light_terms(ctx, light, p, n, v);
         radiance += t.diffuse + t.specular;

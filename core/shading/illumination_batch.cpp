@@ -3,16 +3,11 @@
 #include "core/shading/fast_pow.h"
 #include "core/shading/multiversion.h"
 
-#include <cfloat>
 #include <cmath>
 
 namespace shadelab {
 
 namespace {
-
-// The scalar code's normalize_or test: a vector has a direction when its squared
-// length is positive and finite.
-inline bool has_direction(float len2) { return (len2 > 1e-30f) & (len2 <= FLT_MAX); }
 
 // Adds one light's f_att [ Ld kd max(N.L, 0) + Ls ks spec ] to every point.
 // Normals are unit, V is the unit direction to the viewer at each point.

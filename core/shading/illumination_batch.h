@@ -28,12 +28,12 @@ struct ShadingBatch {
     // Output: I, linear radiance, unclamped.
     alignas(64) float r[kCapacity], g[kCapacity], b[kCapacity];
 
-    void push(const vec3& p, const vec3& n) {
+    void push(const glm::vec3& p, const glm::vec3& n) {
         px[count] = p.x, py[count] = p.y, pz[count] = p.z;
         nx[count] = n.x, ny[count] = n.y, nz[count] = n.z;
         ++count;
     }
-    vec3 radiance(int i) const { return {r[i], g[i], b[i]}; }
+    glm::vec3 radiance(int i) const { return {r[i], g[i], b[i]}; }
 };
 
 // I = La ka + sum of f_att [ Ld kd max(N.L, 0) + Ls ks spec ] at each point of the batch.

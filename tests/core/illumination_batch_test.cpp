@@ -40,18 +40,18 @@ TEST(IlluminationBatch, AgreesWithTheScalarEquationForRandomScenes) {
         }
         const ShadingContext ctx = prepare_shading(m, scene);
         const int count = 1 + trial % ShadingBatch::kCapacity;
-        vec3 p[ShadingBatch::kCapacity], n[ShadingBatch::kCapacity];
+        glm::vec3 p[ShadingBatch::kCapacity], n[ShadingBatch::kCapacity];
         for (int i = 0; i < count; ++i) {
-            p[i] = vec3(wide(random), wide(random), wide(random));
-            n[i] = glm::normalize(vec3(wide(random), wide(random), wide(random)));
+            p[i] = glm::vec3(wide(random), wide(random), wide(random));
+            n[i] = glm::normalize(glm::vec3(wide(random), wide(random), wide(random)));
             if (i == 0 && !scene.lights.empty()) p[i] = ctx.lights[0].position;  // a light exactly at the point
         }
         ShadingBatch batch;
         for (int i = 0; i < count; ++i) batch.push(p[i], n[i] * float(1 + i % 3));  // any length of N
         illuminate_batch(ctx, batch);
         for (int i = 0; i < batch.count; ++i) {
-            const vec3 expected = illuminate(ctx, p[i], n[i]);
-            const vec3 got = batch.radiance(i);
+            const glm::vec3 expected = illuminate(ctx, p[i], n[i]);
+            const glm::vec3 got = batch.radiance(i);
             for (int c = 0; c < 3; ++c) {
                 const double error = std::abs(double(got[c]) - expected[c]) / (1.0 + std::abs(expected[c]));
                 ASSERT_LT(error, 2e-5) << "trial " << trial << " point " << i << " channel " << c << ": " << got[c]
@@ -70,7 +70,7 @@ TEST(IlluminationBatch, NoLightsIsAmbientOnly) {
     Material m;
     const ShadingContext ctx = prepare_shading(m, scene);
     ShadingBatch batch;
-    batch.push(vec3(0), vec3(0, 0, 1));
+    batch.push(glm::vec3(0), glm::vec3(0, 0, 1));
     illuminate_batch(ctx, batch);
     EXPECT_FLOAT_EQ(batch.r[0], float(0.5 * m.ka.r));
     EXPECT_FLOAT_EQ(batch.g[0], float(0.25 * m.ka.g));

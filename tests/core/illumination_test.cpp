@@ -1,4 +1,4 @@
-// Each term of the seed's equation against values worked out by hand.
+// Each term of docs/model.md's equation against values worked out by hand.
 #include "core/shading/illumination.h"
 
 #include <gtest/gtest.h>
@@ -30,7 +30,7 @@ TEST(Illumination, AmbientOnlyIsLaTimesKa) {
     scene.ambient = {0.2, 0.4, 1.0};
     Material m;
     m.ka = {0.5, 0.25, 0.3};
-    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0, 0, 1), vec3(0, 0, 1));
+    const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0, 0, 1), glm::vec3(0, 0, 1));
     EXPECT_NEAR(i.r, 0.1f, kEps);
     EXPECT_NEAR(i.g, 0.1f, kEps);
     EXPECT_NEAR(i.b, 0.3f, kEps);
@@ -48,7 +48,7 @@ TEST(Illumination, LambertDiffuseAtKnownAngles) {
         const double t = angles[k] * M_PI / 180.0;
         Scene scene = scene_without_lights();
         scene.lights.push_back(directional({-std::sin(t), 0, -std::cos(t)}, {1, 1, 1}, {0, 0, 0}));
-        const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+        const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
         EXPECT_NEAR(i.r, 0.8 * expected_cos[k], kEps) << angles[k];
         EXPECT_NEAR(i.g, 0.5 * expected_cos[k], kEps) << angles[k];
         EXPECT_NEAR(i.b, 1.0 * expected_cos[k], kEps) << angles[k];
@@ -77,15 +77,15 @@ TEST(Illumination, AttenuationAppliesToPointLights) {
     light.position = {0, 0, 2};  // d = 2 straight above P
     light.attenuation = {1, 0.5, 0.25};
     scene.lights.push_back(light);
-    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
     EXPECT_NEAR(i.r, 1.0f / 3.0f, kEps);
 }
 
 TEST(Illumination, PhongAndBlinnPhongAt45Degrees) {
     // N = +z, L at 45 degrees in the xz plane, V = +z.
-    const vec3 n(0, 0, 1), l = glm::normalize(vec3(1, 0, 1)), v(0, 0, 1);
+    const glm::vec3 n(0, 0, 1), l = glm::normalize(glm::vec3(1, 0, 1)), v(0, 0, 1);
     // R = 2 (N.L) N - L = (-sqrt2/2, 0, sqrt2/2): R.V = cos 45.
-    const vec3 r = reflect(n, l);
+    const glm::vec3 r = reflect(n, l);
     EXPECT_NEAR(r.x, -std::sqrt(0.5f), kEps);
     EXPECT_NEAR(r.z, std::sqrt(0.5f), kEps);
     EXPECT_NEAR(specular_phong(n, l, v, 2.0f), 0.5f, kEps);  // cos^2 45
@@ -105,11 +105,11 @@ TEST(Illumination, SpecularTermInTheFullEquation) {
     Scene scene = scene_without_lights();
     scene.render.viewer = Viewer::infinite;  // V = +z for the default camera on the z axis
     scene.lights.push_back(directional({-1, 0, -1}, {0, 0, 0}, {1, 1, 1}));
-    const vec3 phong = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    const glm::vec3 phong = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
     EXPECT_NEAR(phong.r, 0.5f * 0.5f, kEps);
     scene.render.specular_model = SpecularModel::blinn_phong;
     const float cos225 = std::cos(22.5f * float(M_PI) / 180.0f);
-    const vec3 blinn = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    const glm::vec3 blinn = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
     EXPECT_NEAR(blinn.r, 0.5f * cos225 * cos225, kEps);
 }
 
@@ -122,7 +122,7 @@ TEST(Illumination, TwoLightsSum) {
     scene.ambient = {1, 1, 1};
     scene.lights.push_back(directional({0, 0, -1}, {0.3, 0.2, 0.1}, {0, 0, 0}));      // N.L = 1
     scene.lights.push_back(directional({0, -1, -1}, {0.5, 0.5, 0.5}, {0, 0, 0}));     // N.L = cos 45
-    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
     EXPECT_NEAR(i.r, 0.1f + 0.3f + 0.5f * std::sqrt(0.5f), kEps);
     EXPECT_NEAR(i.g, 0.1f + 0.2f + 0.5f * std::sqrt(0.5f), kEps);
     EXPECT_NEAR(i.b, 0.1f + 0.1f + 0.5f * std::sqrt(0.5f), kEps);
@@ -130,7 +130,7 @@ TEST(Illumination, TwoLightsSum) {
 
 TEST(Illumination, NoSpecularWhenTheLightIsBehindTheSurface) {
     // L slightly below the surface while R.V would be positive.
-    const vec3 n(0, 0, 1), l = glm::normalize(vec3(1, 0, -0.1f)), v = glm::normalize(vec3(-1, 0, 0.05f));
+    const glm::vec3 n(0, 0, 1), l = glm::normalize(glm::vec3(1, 0, -0.1f)), v = glm::normalize(glm::vec3(-1, 0, 0.05f));
     EXPECT_GT(glm::dot(reflect(n, l), v), 0.0f);
     EXPECT_EQ(specular_phong(n, l, v, 1.0f), 0.0f);
     EXPECT_EQ(specular_blinn_phong(n, l, v, 1.0f), 0.0f);
@@ -138,14 +138,14 @@ TEST(Illumination, NoSpecularWhenTheLightIsBehindTheSurface) {
     m.ka = {0, 0, 0};
     Scene scene = scene_without_lights();
     scene.lights.push_back(directional(-l, {1, 1, 1}, {1, 1, 1}));
-    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), n);
-    EXPECT_EQ(i, vec3(0.0f));
+    const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0), n);
+    EXPECT_EQ(i, glm::vec3(0.0f));
 }
 
 TEST(Illumination, HalfwayOfOppositeVectorsIsZeroNotNaN) {
-    const vec3 h = halfway(vec3(0, 0, 1), vec3(0, 0, -1));
-    EXPECT_EQ(h, vec3(0.0f));
-    EXPECT_EQ(specular_blinn_phong(vec3(0, 0, 1), vec3(0, 0, 1), vec3(0, 0, -1), 5.0f), 0.0f);
+    const glm::vec3 h = halfway(glm::vec3(0, 0, 1), glm::vec3(0, 0, -1));
+    EXPECT_EQ(h, glm::vec3(0.0f));
+    EXPECT_EQ(specular_blinn_phong(glm::vec3(0, 0, 1), glm::vec3(0, 0, 1), glm::vec3(0, 0, -1), 5.0f), 0.0f);
 }
 
 TEST(Illumination, DisabledLightsAndIntensity) {
@@ -159,7 +159,7 @@ TEST(Illumination, DisabledLightsAndIntensity) {
     Light b = a;
     b.enabled = false;
     scene.lights = {a, b};
-    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
     EXPECT_NEAR(i.r, 0.75f, kEps);
 }
 
@@ -170,7 +170,7 @@ TEST(Illumination, PointLightAtTheShadedPointIsFinite) {
     light.position = {0, 0, 0};
     light.attenuation = {0, 0, 0};
     scene.lights.push_back(light);
-    const vec3 i = illuminate(prepare_shading(m, scene), vec3(0), vec3(0, 0, 1));
+    const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
     EXPECT_TRUE(std::isfinite(i.r) && std::isfinite(i.g) && std::isfinite(i.b));
 }
 

@@ -37,7 +37,7 @@ TEST_P(ProbeMatchesRenderer, AtEveryPixel) {
             ASSERT_EQ(p.hit, drawn) << x << "," << y;
             if (!p.hit) continue;
             ++hits;
-            vec3 sum = p.ambient;
+            glm::vec3 sum = p.ambient;
             for (const LightContribution& c : p.lights) sum += c.diffuse + c.specular;
             for (int ch = 0; ch < 3; ++ch) {
                 EXPECT_FLOAT_EQ(sum[ch], p.radiance[ch]);

@@ -1,7 +1,7 @@
 // The renderer's fast path (span rasteriser, visibility pass, SoA shading
 // batches, fast_pow) against a straightforward scalar renderer written here:
 // every pixel centre of every triangle's bounding box tested with exact edge
-// functions, and the seed's equation evaluated in double precision with std::pow.
+// functions, and the equation of docs/model.md evaluated in double precision with std::pow.
 // Every pixel of several scenes must agree within 1/255 after clamping.
 #include "core/model/camera.h"
 #include "core/model/mesh.h"
@@ -21,7 +21,7 @@ namespace {
 
 using D3 = glm::dvec3;
 
-// The equation, per the seed, in doubles (any lights, both specular models and viewers).
+// The equation of docs/model.md, in doubles (any lights, both specular models and viewers).
 D3 equation(const Material& m, const Scene& s, D3 p, D3 n) {
     n = glm::normalize(n);
     const D3 to_eye = s.camera.eye - p;

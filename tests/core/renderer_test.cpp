@@ -1,5 +1,5 @@
 // Rendered images checked against the equation evaluated independently here,
-// in double precision, from the seed's formulas.
+// in double precision, from the formulas of docs/model.md.
 #include "core/model/mesh.h"
 #include "core/render/renderer.h"
 
@@ -17,7 +17,7 @@ namespace {
 
 using D3 = glm::dvec3;
 
-// The seed's equation, written out again in doubles for one point light or
+// The equation of docs/model.md, written out again in doubles for one point light or
 // directional light, local viewer, Phong specular.
 D3 reference_radiance(const Material& m, const Scene& s, D3 p, D3 n) {
     n = glm::normalize(n);
@@ -129,7 +129,7 @@ TEST(Renderer, FlatShadingGivesOneColourPerTriangle) {
 }
 
 TEST(Renderer, GouraudMissesTheHighlightInTheMiddleOfABigPolygonThatPhongShows) {
-    // The seed's example: a light right in front of the middle of a large quad made
+    // Gouraud shading's known weakness (docs/model.md): a light right in front of the middle of a large quad made
     // of two triangles, and a tight highlight that no vertex sees.
     Scene scene = small_scene(65);
     scene.camera.eye = {0, 0, 3};
