@@ -1,5 +1,5 @@
 // Lights: the global ambient La and the list of point and directional lights.
-#include "core/model/enum_names.h"
+#include "core/model/fields.h"
 #include "core/shading/illumination.h"
 #include "ui/panels.h"
 
@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 namespace shadelab::ui {
 
@@ -21,7 +22,7 @@ void light_list(PanelContext& ctx, Scene& scene, LightsPanelState& state) {
             ImGui::PushID(static_cast<int>(i));
             Light& light = lights[i];
             if (ImGui::Checkbox("##enabled", &light.enabled)) ctx.edited(light.enabled ? "enable light" : "disable light");
-            tooltip("Enabled: a disabled light contributes nothing to the sum over lights.");
+            tooltip(std::string(preset_field("scene.lights[].enabled").help).c_str());
             ImGui::SameLine();
             char name[64];
             std::snprintf(name, sizeof name, "Light %zu  ·  %s", i + 1, enum_name(light.type).data());
@@ -32,7 +33,7 @@ void light_list(PanelContext& ctx, Scene& scene, LightsPanelState& state) {
     ImGui::EndChild();
 
     const bool has_selection = state.selected >= 0 && state.selected < int(lights.size());
-    ImGui::BeginDisabled(int(lights.size()) >= kMaxLights);
+    ImGui::BeginDisabled(double(lights.size()) >= preset_field("scene.lights").max);
     if (ImGui::Button("Add")) {
         lights.push_back(Light{});
         state.selected = int(lights.size()) - 1;
@@ -75,26 +76,22 @@ void light_list(PanelContext& ctx, Scene& scene, LightsPanelState& state) {
 }
 
 void light_editor(PanelContext& ctx, Light& light) {
-    enum_combo(ctx, "type", light.type, EnumNames<LightType>::table,
-               "point: a light at a position, attenuated with distance by f_att.\n"
-               "directional: a light at infinity; L = −normalize(direction), f_att = 1.");
+    enum_combo(ctx, "type", light.type, preset_field("scene.lights[].type"));
     if (light.type == LightType::point) {
-        vector_field(ctx, "position", light.position, -1000, 1000,
-                     "The point light's position; L = normalize(position − P). Right-drag in the preview moves it.");
+        vector_field(ctx, "position", light.position, preset_field("scene.lights[].position"));
     } else {
-        vector_field(ctx, "direction", light.direction, -1, 1,
-                     "The direction the light travels; L = −normalize(direction). Right-drag in the preview turns it.");
+        vector_field(ctx, "direction", light.direction, preset_field("scene.lights[].direction"));
     }
-    color_field(ctx, "Ld", light.diffuse, 10.0, "Ld: the light's diffuse colour (>= 0, may exceed 1).\nEnters f_att·Ld·kd·max(N·L, 0).");
-    color_field(ctx, "Ls", light.specular, 10.0, "Ls: the light's specular colour (>= 0, may exceed 1).\nEnters f_att·Ls·ks·spec.");
-    number_field(ctx, "intensity", light.intensity, 0.0, 100.0, "%.3f", "Multiplies Ld and Ls of this light.", 0.01f);
+    color_field(ctx, "Ld", light.diffuse, preset_field("scene.lights[].diffuse"));
+    color_field(ctx, "Ls", light.specular, preset_field("scene.lights[].specular"));
+    number_field(ctx, "intensity", light.intensity, preset_field("scene.lights[].intensity"), "%.3f", 0.01f);
 
     if (light.type != LightType::point) return;
     section("Attenuation  f_att = min(1 / (c1 + c2·d + c3·d²), 1)");
     Attenuation& a = light.attenuation;
-    number_field(ctx, "c1", a.c1, 0.0, 100.0, "%.3f", "c1: the constant term of f_att's denominator.", 0.01f);
-    number_field(ctx, "c2", a.c2, 0.0, 100.0, "%.4f", "c2: the linear term, c2·d.", 0.002f);
-    number_field(ctx, "c3", a.c3, 0.0, 100.0, "%.4f", "c3: the quadratic term, c3·d².", 0.001f);
+    number_field(ctx, "c1", a.c1, preset_field("scene.lights[].attenuation.c1"), "%.3f", 0.01f);
+    number_field(ctx, "c2", a.c2, preset_field("scene.lights[].attenuation.c2"), "%.4f", 0.002f);
+    number_field(ctx, "c3", a.c3, preset_field("scene.lights[].attenuation.c3"), "%.4f", 0.001f);
     // The light's distance to the object, which sits at the origin.
     const float d = static_cast<float>(glm::length(light.position));
     const float range = std::max(10.0f, 2.0f * d);
@@ -110,8 +107,7 @@ void light_editor(PanelContext& ctx, Light& light) {
 
 void lights_panel(PanelContext& ctx, Scene& scene, LightsPanelState& state) {
     section("Ambient");
-    color_field(ctx, "La", scene.ambient, 10.0,
-                "La: the one global ambient light (per RGB channel, >= 0).\nEnters the ambient term La·ka.");
+    color_field(ctx, "La", scene.ambient, preset_field("scene.ambient"));
     section("Lights");
     light_list(ctx, scene, state);
     if (state.selected >= 0 && state.selected < int(scene.lights.size())) {

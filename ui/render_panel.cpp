@@ -1,5 +1,5 @@
 // Render: how the model is shaded and shown.
-#include "core/model/enum_names.h"
+#include "core/model/fields.h"
 #include "ui/panels.h"
 
 namespace shadelab::ui {
@@ -35,27 +35,16 @@ void mesh_file_field(PanelContext& ctx, MeshSpec& mesh, RenderPanelState& state)
 void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
     RenderSettings& render = scene.render;
     section("Shading");
-    enum_combo(ctx, "shading", render.shading, EnumNames<Shading>::table,
-               "flat: one evaluation per polygon at its centroid, with the face normal.\n"
-               "gouraud: the equation at each vertex, colours interpolated across the polygon.\n"
-               "phong: normals interpolated and renormalised, the equation at every pixel.");
-    enum_combo(ctx, "specular model", render.specular_model, EnumNames<SpecularModel>::table,
-               "phong: spec = max(R·V, 0)^n with R = 2(N·L)N − L.\n"
-               "blinn-phong: spec = max(N·H, 0)^n with the halfway vector H = (L+V)/|L+V|.");
-    enum_combo(ctx, "viewer", render.viewer, EnumNames<Viewer>::table,
-               "V in the specular term: local = the unit vector from each point to the eye;\n"
-               "infinite = one constant direction to the camera (cheaper, flatter highlights).");
-    enum_combo(ctx, "overflow", render.overflow, EnumNames<Overflow>::table,
-               "I may exceed 1. clamp: each channel to [0,1].\n"
-               "normalize: divide the whole image by its largest channel value.");
-    checkbox(ctx, "perspective-correct", render.perspective_correct,
-             "Interpolate normals, positions and colours with 1/w weights.\n"
-             "Off: interpolation in screen space, showing the seed's perspective distortion.");
-    color_field(ctx, "background", render.background, 1.0, "The colour of pixels no surface covers.");
+    enum_combo(ctx, "shading", render.shading, preset_field("scene.render.shading"));
+    enum_combo(ctx, "specular model", render.specular_model, preset_field("scene.render.specular_model"));
+    enum_combo(ctx, "viewer", render.viewer, preset_field("scene.render.viewer"));
+    enum_combo(ctx, "overflow", render.overflow, preset_field("scene.render.overflow"));
+    checkbox(ctx, "perspective-correct", render.perspective_correct, preset_field("scene.render.perspective_correct"));
+    color_field(ctx, "background", render.background, preset_field("scene.render.background"));
 
     section("Mesh");
     MeshSpec& mesh = scene.mesh;
-    enum_combo(ctx, "shape", mesh.shape, EnumNames<MeshShape>::table, "The object the preview draws.");
+    enum_combo(ctx, "shape", mesh.shape, preset_field("scene.mesh.shape"));
     if (mesh.shape == MeshShape::file) mesh_file_field(ctx, mesh, state);
     const bool tessellated = mesh.shape == MeshShape::sphere || mesh.shape == MeshShape::torus ||
                              mesh.shape == MeshShape::plane || mesh.shape == MeshShape::corrugated;
@@ -66,10 +55,8 @@ void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
                              : mesh.shape == MeshShape::torus      ? "ring segments"
                              : mesh.shape == MeshShape::corrugated ? "ridges"
                                                                    : "columns";
-        int_field(ctx, first, mesh.stacks, sphere ? 2 : 1, kMaxTessellation,
-                  "Tessellation: fewer polygons show Gouraud's artifacts.");
-        int_field(ctx, second, mesh.slices, sphere ? 3 : 1, kMaxTessellation,
-                  "Tessellation: fewer polygons show Gouraud's artifacts.");
+        int_field(ctx, first, mesh.stacks, preset_field("scene.mesh.stacks"), mesh.shape);
+        int_field(ctx, second, mesh.slices, preset_field("scene.mesh.slices"), mesh.shape);
         if (ImGui::Button("low-poly")) {
             mesh.stacks = 6;
             mesh.slices = 10;
@@ -85,8 +72,8 @@ void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
     }
 
     section("Preview resolution");
-    int_field(ctx, "width", render.width, 16, 2048, "Width of the rendered image in pixels.");
-    int_field(ctx, "height", render.height, 16, 2048, "Height of the rendered image in pixels.");
+    int_field(ctx, "width", render.width, preset_field("scene.render.width"));
+    int_field(ctx, "height", render.height, preset_field("scene.render.height"));
     for (int side : {256, 512, 768, 1024}) {
         if (side != 256) ImGui::SameLine();
         const std::string label = std::to_string(side) + "²";
@@ -97,9 +84,9 @@ void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
     }
 
     section("Camera");
-    vector_field(ctx, "eye", scene.camera.eye, -1000, 1000, "The eye position (left-drag in the preview orbits it).");
-    vector_field(ctx, "target", scene.camera.target, -1000, 1000, "The point the camera looks at.");
-    number_field(ctx, "fov y", scene.camera.fov_y, 1.0, 179.0, "%.1f°", "Vertical field of view in degrees.", 0.2f);
+    vector_field(ctx, "eye", scene.camera.eye, preset_field("scene.camera.eye"));
+    vector_field(ctx, "target", scene.camera.target, preset_field("scene.camera.target"));
+    number_field(ctx, "fov y", scene.camera.fov_y, preset_field("scene.camera.fov_y"), "%.1f°", 0.2f);
     if (ImGui::Button("reset camera")) {
         scene.camera = Camera{};
         ctx.edited("reset camera");

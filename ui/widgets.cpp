@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace shadelab::ui {
 
@@ -100,6 +101,42 @@ bool int_field(PanelContext& ctx, const char* label, int& value, int min, int ma
 
 bool checkbox(PanelContext& ctx, const char* label, bool& value, const char* help) {
     return finish_field(ctx, label, help, ImGui::Checkbox(label, &value));
+}
+
+namespace {
+
+// The field's help as a C string: the table's views are not NUL-terminated.
+std::string help_of(const Field& field) { return std::string(field.help); }
+
+}  // namespace
+
+bool color_field(PanelContext& ctx, const char* label, Color& color, const Field& field) {
+    return color_field(ctx, label, color, widget_interval(field).max, help_of(field).c_str());
+}
+
+bool number_field(PanelContext& ctx, const char* label, double& value, const Field& field, const char* format,
+                  float speed) {
+    const FieldInterval range = widget_interval(field);
+    return number_field(ctx, label, value, range.min, range.max, format, help_of(field).c_str(), speed);
+}
+
+bool vector_field(PanelContext& ctx, const char* label, Vec3& value, const Field& field) {
+    const FieldInterval range = widget_interval(field);
+    return vector_field(ctx, label, value, range.min, range.max, help_of(field).c_str());
+}
+
+bool log_slider(PanelContext& ctx, const char* label, double& value, const Field& field) {
+    const FieldInterval range = widget_interval(field);
+    return log_slider(ctx, label, value, range.min, range.max, help_of(field).c_str());
+}
+
+bool int_field(PanelContext& ctx, const char* label, int& value, const Field& field, MeshShape shape) {
+    const FieldInterval range = widget_interval(field, shape);
+    return int_field(ctx, label, value, int(range.min), int(range.max), help_of(field).c_str());
+}
+
+bool checkbox(PanelContext& ctx, const char* label, bool& value, const Field& field) {
+    return checkbox(ctx, label, value, help_of(field).c_str());
 }
 
 void plot_function(const char* id, const std::function<float(float)>& f, float x0, float x1, float y0, float y1,

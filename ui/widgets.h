@@ -4,6 +4,7 @@
 // label) and, when asked, where each widget was drawn (tests, --dump-layout).
 #pragma once
 
+#include "core/model/fields.h"
 #include "core/model/model.h"
 
 #include <imgui.h>
@@ -70,6 +71,24 @@ bool enum_combo(PanelContext& ctx, const char* label, E& value, const Table& tab
         ImGui::EndCombo();
     }
     return finish_field(ctx, label, help, changed);
+}
+
+// The same widgets over a field of the table (core/model/fields.h): the range
+// is the field's widget range, the tooltip its help, so that every value a
+// widget can produce is one the loader accepts.
+bool color_field(PanelContext& ctx, const char* label, Color& color, const Field& field);
+bool number_field(PanelContext& ctx, const char* label, double& value, const Field& field, const char* format,
+                  float speed = 0.01f);
+bool vector_field(PanelContext& ctx, const char* label, Vec3& value, const Field& field);
+bool log_slider(PanelContext& ctx, const char* label, double& value, const Field& field);
+// `shape` raises the minimum where the field says so (a torus needs 3 segments).
+bool int_field(PanelContext& ctx, const char* label, int& value, const Field& field,
+               MeshShape shape = MeshShape::sphere);
+bool checkbox(PanelContext& ctx, const char* label, bool& value, const Field& field);
+
+template <class E>
+bool enum_combo(PanelContext& ctx, const char* label, E& value, const Field& field) {
+    return enum_combo(ctx, label, value, EnumNames<E>::table, std::string(field.help).c_str());
 }
 
 // A plot of y = f(x) for x in [x0, x1], y in [y0, y1], with an optional
