@@ -3,6 +3,7 @@
 #include "core/formats/preset_overrides.h"
 
 #include "core/formats/preset_io_json.h"
+#include "core/model/fields.h"
 
 #include <array>
 #include <cctype>
@@ -15,26 +16,7 @@ using preset_json::pointer_token;
 using preset_json::shown;
 
 std::string expand_field_alias(std::string_view path) {
-    static constexpr std::array<std::pair<std::string_view, std::string_view>, 16> aliases{{
-        {"shading", "scene.render.shading"},
-        {"specular_model", "scene.render.specular_model"},
-        {"viewer", "scene.render.viewer"},
-        {"overflow", "scene.render.overflow"},
-        {"perspective_correct", "scene.render.perspective_correct"},
-        {"width", "scene.render.width"},
-        {"height", "scene.render.height"},
-        {"background", "scene.render.background"},
-        {"mesh", "scene.mesh.shape"},
-        {"shape", "scene.mesh.shape"},
-        {"ambient", "scene.ambient"},
-        {"fov_y", "scene.camera.fov_y"},
-        {"ka", "material.ka"},
-        {"kd", "material.kd"},
-        {"ks", "material.ks"},
-        {"shininess", "material.shininess"},
-    }};
-    for (const auto& [alias, full] : aliases)
-        if (alias == path) return std::string(full);
+    if (const Field* field = find_field_alias(path)) return std::string(field->path);
     return std::string(path);
 }
 

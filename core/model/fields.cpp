@@ -23,9 +23,16 @@ constexpr std::array<ShapeMinimum, 2> kStacksMinimum{{{MeshShape::sphere, 2}, {M
 constexpr std::array<ShapeMinimum, 2> kSlicesMinimum{{{MeshShape::sphere, 3}, {MeshShape::torus, 3}}};
 
 // Defaults of one light are those of a default-constructed Light (the key
-// light of the default rig); a rig's lights replace them.
-const Light kLight{};
-const Model kModel{};
+// light of the default rig); a rig's lights replace them. Built on first use,
+// so that a default read during another file's static initialisation is safe.
+const Light& light_defaults() {
+    static const Light light{};
+    return light;
+}
+const Model& model_defaults() {
+    static const Model model{};
+    return model;
+}
 
 const std::array kFields{
     Field{.path = "name", .type = FieldType::text, .help = "The preset's display name.",
@@ -35,119 +42,132 @@ const std::array kFields{
           .default_value = [] { return named(""); }},
 
     Field{.path = "material.ka", .type = FieldType::rgb, .min = 0, .max = 1, .widget = kUnitInterval, .symbol = "k_a",
+          .aliases = {"ka"},
           .help = "ka: coefficient of ambient reflection, per RGB channel in [0,1]; enters the ambient term La·ka.",
-          .default_value = [] { return three(kModel.material.ka); }},
+          .default_value = [] { return three(model_defaults().material.ka); }},
     Field{.path = "material.kd", .type = FieldType::rgb, .min = 0, .max = 1, .widget = kUnitInterval, .symbol = "k_d",
+          .aliases = {"kd"},
           .help = "kd: coefficient of diffuse reflection, per RGB channel in [0,1]; enters the diffuse (Lambert) "
                   "term f_att·Ld·kd·max(N·L, 0).",
-          .default_value = [] { return three(kModel.material.kd); }},
+          .default_value = [] { return three(model_defaults().material.kd); }},
     Field{.path = "material.ks", .type = FieldType::rgb, .min = 0, .max = 1, .widget = kUnitInterval, .symbol = "k_s",
+          .aliases = {"ks"},
           .help = "ks: coefficient of specular reflection, per RGB channel in [0,1]; enters the specular term "
                   "f_att·Ls·ks·max(R·V, 0)^n (or (N·H)^n).",
-          .default_value = [] { return three(kModel.material.ks); }},
+          .default_value = [] { return three(model_defaults().material.ks); }},
     Field{.path = "material.shininess", .type = FieldType::number, .min = 0, .max = 1e6, .min_exclusive = true,
           .widget = FieldInterval{1.0, 1000.0}, .symbol = "n",
+          .aliases = {"shininess"},
           .help = "n: the specular (shininess) exponent of (R·V)^n or (N·H)^n; larger n, a smaller and sharper "
                   "highlight. The widget offers 1 to 1000 on a logarithmic scale.",
-          .default_value = [] { return one(kModel.material.shininess); }},
+          .default_value = [] { return one(model_defaults().material.shininess); }},
 
     Field{.path = "scene.ambient", .type = FieldType::rgb, .min = 0, .widget = kLightInterval, .symbol = "L_a",
+          .aliases = {"ambient"},
           .help = "La: the one global ambient light, per RGB channel >= 0; enters the ambient term La·ka.",
-          .default_value = [] { return three(kModel.scene.ambient); }},
+          .default_value = [] { return three(model_defaults().scene.ambient); }},
     Field{.path = "scene.lights", .type = FieldType::list, .min = 0, .max = kMaxLights,
           .help = "The light sources; their contributions are summed.",
-          .default_value = [] { return one(double(kModel.scene.lights.size())); }},
+          .default_value = [] { return one(double(model_defaults().scene.lights.size())); }},
     Field{.path = "scene.lights[].type", .type = FieldType::enumeration, .choices = enum_choices<LightType>,
           .help = "point: a light at a position, attenuated by f_att; directional: a light at infinity, "
                   "L = −normalize(direction), f_att = 1."},
     Field{.path = "scene.lights[].position", .type = FieldType::vec3, .widget = kWorldInterval,
           .help = "The point light's position; L = normalize(position − P). Right-drag in the preview moves it.",
-          .default_value = [] { return three(kLight.position); }},
+          .default_value = [] { return three(light_defaults().position); }},
     Field{.path = "scene.lights[].direction", .type = FieldType::vec3, .nonzero = true,
           .widget = FieldInterval{-1.0, 1.0},
           .help = "The direction the light travels (not zero); L = −normalize(direction). Right-drag in the "
                   "preview turns it.",
-          .default_value = [] { return three(kLight.direction); }},
+          .default_value = [] { return three(light_defaults().direction); }},
     Field{.path = "scene.lights[].diffuse", .type = FieldType::rgb, .min = 0, .widget = kLightInterval,
           .symbol = "L_d",
           .help = "Ld: the light's diffuse colour (>= 0, may exceed 1); enters f_att·Ld·kd·max(N·L, 0).",
-          .default_value = [] { return three(kLight.diffuse); }},
+          .default_value = [] { return three(light_defaults().diffuse); }},
     Field{.path = "scene.lights[].specular", .type = FieldType::rgb, .min = 0, .widget = kLightInterval,
           .symbol = "L_s", .help = "Ls: the light's specular colour (>= 0, may exceed 1); enters f_att·Ls·ks·spec.",
-          .default_value = [] { return three(kLight.specular); }},
+          .default_value = [] { return three(light_defaults().specular); }},
     Field{.path = "scene.lights[].attenuation.c1", .type = FieldType::number, .min = 0,
           .widget = FieldInterval{0.0, 100.0}, .symbol = "c1",
           .help = "c1: the constant term of f_att = min(1 / (c1 + c2·d + c3·d²), 1).",
-          .default_value = [] { return one(kLight.attenuation.c1); }},
+          .default_value = [] { return one(light_defaults().attenuation.c1); }},
     Field{.path = "scene.lights[].attenuation.c2", .type = FieldType::number, .min = 0,
           .widget = FieldInterval{0.0, 100.0}, .symbol = "c2", .help = "c2: the linear term of f_att, c2·d.",
-          .default_value = [] { return one(kLight.attenuation.c2); }},
+          .default_value = [] { return one(light_defaults().attenuation.c2); }},
     Field{.path = "scene.lights[].attenuation.c3", .type = FieldType::number, .min = 0,
           .widget = FieldInterval{0.0, 100.0}, .symbol = "c3", .help = "c3: the quadratic term of f_att, c3·d².",
-          .default_value = [] { return one(kLight.attenuation.c3); }},
+          .default_value = [] { return one(light_defaults().attenuation.c3); }},
     Field{.path = "scene.lights[].intensity", .type = FieldType::number, .min = 0,
           .widget = FieldInterval{0.0, 100.0}, .help = "Multiplies Ld and Ls of this light, >= 0.",
-          .default_value = [] { return one(kLight.intensity); }},
+          .default_value = [] { return one(light_defaults().intensity); }},
     Field{.path = "scene.lights[].enabled", .type = FieldType::boolean,
           .help = "Enabled: a disabled light contributes nothing to the sum over lights.",
-          .default_value = [] { return one(kLight.enabled ? 1 : 0); }},
+          .default_value = [] { return one(light_defaults().enabled ? 1 : 0); }},
 
     Field{.path = "scene.camera.eye", .type = FieldType::vec3, .widget = kWorldInterval,
           .help = "The eye position (left-drag in the preview orbits it).",
-          .default_value = [] { return three(kModel.scene.camera.eye); }},
+          .default_value = [] { return three(model_defaults().scene.camera.eye); }},
     Field{.path = "scene.camera.target", .type = FieldType::vec3, .widget = kWorldInterval,
           .help = "The point the camera looks at; it must differ from the eye.",
-          .default_value = [] { return three(kModel.scene.camera.target); }},
+          .default_value = [] { return three(model_defaults().scene.camera.target); }},
     Field{.path = "scene.camera.up", .type = FieldType::vec3, .nonzero = true,
           .help = "Which way is up on screen (not zero).",
-          .default_value = [] { return three(kModel.scene.camera.up); }},
+          .default_value = [] { return three(model_defaults().scene.camera.up); }},
     Field{.path = "scene.camera.fov_y", .type = FieldType::number, .min = 0, .max = 179.9, .min_exclusive = true,
-          .widget = FieldInterval{1.0, 179.0}, .unit = "degrees", .help = "Vertical field of view in degrees.",
-          .default_value = [] { return one(kModel.scene.camera.fov_y); }},
+          .widget = FieldInterval{1.0, 179.0}, .unit = "degrees", .aliases = {"fov_y"},
+          .help = "Vertical field of view in degrees.",
+          .default_value = [] { return one(model_defaults().scene.camera.fov_y); }},
 
     Field{.path = "scene.mesh.shape", .type = FieldType::enumeration, .choices = enum_choices<MeshShape>,
-          .help = "The object the preview draws.",
-          .default_value = [] { return named(enum_name(kModel.scene.mesh.shape)); }},
+          .aliases = {"mesh", "shape"}, .help = "The object the preview draws.",
+          .default_value = [] { return named(enum_name(model_defaults().scene.mesh.shape)); }},
     Field{.path = "scene.mesh.path", .type = FieldType::text,
           .help = "Shape file: a .gltf or .glb file, relative to the preset's folder (docs/gltf.md)."},
     Field{.path = "scene.mesh.stacks", .type = FieldType::integer, .min = 1, .max = kMaxTessellation,
           .shape_minimums = kStacksMinimum, .widget = FieldInterval{1, kMaxTessellation},
           .help = "Tessellation: fewer polygons show Gouraud's artifacts.",
-          .default_value = [] { return one(kModel.scene.mesh.stacks); }},
+          .default_value = [] { return one(model_defaults().scene.mesh.stacks); }},
     Field{.path = "scene.mesh.slices", .type = FieldType::integer, .min = 1, .max = kMaxTessellation,
           .shape_minimums = kSlicesMinimum, .widget = FieldInterval{1, kMaxTessellation},
           .help = "Tessellation: fewer polygons show Gouraud's artifacts.",
-          .default_value = [] { return one(kModel.scene.mesh.slices); }},
+          .default_value = [] { return one(model_defaults().scene.mesh.slices); }},
 
     Field{.path = "scene.render.width", .type = FieldType::integer, .min = 1, .max = kMaxImageSide,
-          .widget = FieldInterval{16, 2048}, .unit = "pixels", .help = "Width of the rendered image in pixels.",
-          .default_value = [] { return one(kModel.scene.render.width); }},
+          .widget = FieldInterval{16, 2048}, .unit = "pixels", .aliases = {"width"},
+          .help = "Width of the rendered image in pixels.",
+          .default_value = [] { return one(model_defaults().scene.render.width); }},
     Field{.path = "scene.render.height", .type = FieldType::integer, .min = 1, .max = kMaxImageSide,
-          .widget = FieldInterval{16, 2048}, .unit = "pixels", .help = "Height of the rendered image in pixels.",
-          .default_value = [] { return one(kModel.scene.render.height); }},
+          .widget = FieldInterval{16, 2048}, .unit = "pixels", .aliases = {"height"},
+          .help = "Height of the rendered image in pixels.",
+          .default_value = [] { return one(model_defaults().scene.render.height); }},
     Field{.path = "scene.render.background", .type = FieldType::rgb, .min = 0, .max = 1, .widget = kUnitInterval,
-          .help = "The colour of pixels no surface covers.",
-          .default_value = [] { return three(kModel.scene.render.background); }},
+          .aliases = {"background"}, .help = "The colour of pixels no surface covers.",
+          .default_value = [] { return three(model_defaults().scene.render.background); }},
     Field{.path = "scene.render.shading", .type = FieldType::enumeration, .choices = enum_choices<Shading>,
+          .aliases = {"shading"},
           .help = "flat: one evaluation per polygon with the face normal; gouraud: the equation per vertex, "
                   "colours interpolated; phong: normals interpolated, the equation per pixel.",
-          .default_value = [] { return named(enum_name(kModel.scene.render.shading)); }},
+          .default_value = [] { return named(enum_name(model_defaults().scene.render.shading)); }},
     Field{.path = "scene.render.specular_model", .type = FieldType::enumeration,
           .choices = enum_choices<SpecularModel>,
+          .aliases = {"specular_model"},
           .help = "phong: spec = max(R·V, 0)^n with R = 2(N·L)N − L; blinn-phong: spec = max(N·H, 0)^n with "
                   "the halfway vector H = (L+V)/|L+V|.",
-          .default_value = [] { return named(enum_name(kModel.scene.render.specular_model)); }},
+          .default_value = [] { return named(enum_name(model_defaults().scene.render.specular_model)); }},
     Field{.path = "scene.render.viewer", .type = FieldType::enumeration, .choices = enum_choices<Viewer>,
+          .aliases = {"viewer"},
           .help = "V in the specular term: local = the unit vector from each point to the eye; infinite = one "
                   "constant direction to the camera.",
-          .default_value = [] { return named(enum_name(kModel.scene.render.viewer)); }},
+          .default_value = [] { return named(enum_name(model_defaults().scene.render.viewer)); }},
     Field{.path = "scene.render.overflow", .type = FieldType::enumeration, .choices = enum_choices<Overflow>,
+          .aliases = {"overflow"},
           .help = "I may exceed 1. clamp: each channel to [0,1]; normalize: divide the whole image by its "
                   "largest channel value.",
-          .default_value = [] { return named(enum_name(kModel.scene.render.overflow)); }},
+          .default_value = [] { return named(enum_name(model_defaults().scene.render.overflow)); }},
     Field{.path = "scene.render.perspective_correct", .type = FieldType::boolean,
+          .aliases = {"perspective_correct"},
           .help = "Interpolate with 1/w weights; off: in screen space, showing perspective distortion.",
-          .default_value = [] { return one(kModel.scene.render.perspective_correct ? 1 : 0); }},
+          .default_value = [] { return one(model_defaults().scene.render.perspective_correct ? 1 : 0); }},
 };
 
 // Integral bounds without a fraction ("1000000", not "1e+06").
@@ -178,6 +198,13 @@ const Field* find_preset_field(std::string_view path) {
     const std::string key = without_indices(path);
     for (const Field& f : kFields)
         if (f.path == key) return &f;
+    return nullptr;
+}
+
+const Field* find_field_alias(std::string_view alias) {
+    for (const Field& f : kFields)
+        for (std::string_view a : f.aliases)
+            if (!a.empty() && a == alias) return &f;
     return nullptr;
 }
 

@@ -60,6 +60,7 @@ struct Field {
     std::optional<FieldInterval> widget{};  // the editor's widget range, inside [min, max]; none: no widget
     std::string_view unit{};
     std::string_view symbol{};  // the seed's symbol: k_a, k_d, k_s, n, L_a, L_d, L_s, c1..c3
+    std::array<std::string_view, 2> aliases{};  // short names `--set` accepts ("shading", "kd")
     std::string_view help{};
     FieldValue (*default_value)() = nullptr;  // none: the field has no default (a light's type is required)
 };
@@ -79,6 +80,9 @@ std::string field_range_text(const Field& field);
 
 // True when `x` lies in the field's range (each channel, for rgb and vec3).
 bool field_accepts(const Field& field, double x);
+
+// The field a short `--set` name stands for ("shading" -> scene.render.shading), or nullptr.
+const Field* find_field_alias(std::string_view alias);
 
 // The least value an integer field takes for `shape` (scene.mesh.stacks and slices).
 int field_min_for(const Field& field, MeshShape shape);

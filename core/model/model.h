@@ -2,7 +2,9 @@
 //
 // Every default lives here, once, next to the member it initialises. The
 // defaults are those of preset format version 1 (docs/model.md): a preset that
-// leaves a field out gets exactly the value written here.
+// leaves a field out gets exactly the value written here. Each field's range,
+// unit and help live in the field table, core/model/fields.h, which reads its
+// defaults from here.
 #pragma once
 
 #include <glm/vec3.hpp>
