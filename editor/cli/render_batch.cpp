@@ -1,6 +1,6 @@
 #include "editor/cli/render_batch.h"
 
-#include "core/render/contact_sheet.h"
+#include "editor/cli/contact_sheet.h"
 #include "core/formats/gltf_io.h"
 #include "core/formats/image_io.h"
 #include "core/formats/mesh_source.h"

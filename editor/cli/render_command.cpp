@@ -4,7 +4,7 @@
 // render_progress (what the user sees), core/contact_sheet (the grids).
 #include "editor/cli/commands.h"
 
-#include "core/render/contact_sheet.h"
+#include "editor/cli/contact_sheet.h"
 #include "core/formats/image_io.h"
 #include "editor/cli/render_batch.h"
 #include "editor/cli/render_options.h"

@@ -102,9 +102,23 @@ bool Session::save_to(const std::filesystem::path& path) {
     }
 }
 
-bool Session::save_as(const std::string& name) {
-    bool saved = false;
+// A library change: its failure is logged, and the listing is read again
+// either way, since a failed rename or save may still have changed the folder.
+template <class Change>
+bool Session::change_library(Change change) {
+    bool changed = false;
     try {
+        change();
+        changed = true;
+    } catch (const std::exception& e) {
+        log_.error(e.what());
+    }
+    refresh_library();
+    return changed;
+}
+
+bool Session::save_as(const std::string& name) {
+    return change_library([&] {
         Preset preset = relative_to(document_.to_preset(), library_.user_dir());
         preset.name = name;
         const std::filesystem::path path = library_.save_as(name, preset);
@@ -112,47 +126,29 @@ bool Session::save_as(const std::string& name) {
         library_name_ = name;
         remember(path);
         log_.info("Saved as " + name + " (" + path.string() + ")");
-        saved = true;
-    } catch (const std::exception& e) {
-        log_.error(e.what());
-    }
-    refresh_library();
-    return saved;
+    });
 }
 
 bool Session::rename(const std::string& from, const std::string& to) {
-    bool renamed = false;
-    try {
+    return change_library([&] {
         const std::filesystem::path path = library_.rename(from, to);
         if (library_name_ == from) {
             library_name_ = to;
             document_.set_file(path, to);
         }
         log_.info("Renamed " + from + " to " + to);
-        renamed = true;
-    } catch (const std::exception& e) {
-        log_.error(e.what());
-    }
-    refresh_library();
-    return renamed;
+    });
 }
 
 bool Session::duplicate(const std::string& from, const std::string& to) {
-    bool duplicated = false;
-    try {
+    return change_library([&] {
         library_.duplicate(from, to);
         log_.info("Duplicated " + from + " as " + to);
-        duplicated = true;
-    } catch (const std::exception& e) {
-        log_.error(e.what());
-    }
-    refresh_library();
-    return duplicated;
+    });
 }
 
 bool Session::remove(const std::string& name) {
-    bool removed = false;
-    try {
+    return change_library([&] {
         library_.remove(name);
         if (library_name_ == name) {
             // The shipped preset it shadowed (if any) is not this work: it has no file now.
@@ -160,12 +156,7 @@ bool Session::remove(const std::string& name) {
             document_.set_file({}, document_.name());
         }
         log_.info("Deleted " + name + " (kept as a .bak file)");
-        removed = true;
-    } catch (const std::exception& e) {
-        log_.error(e.what());
-    }
-    refresh_library();
-    return removed;
+    });
 }
 
 std::optional<std::string> Session::apply(const std::string& name, PresetPart part) {

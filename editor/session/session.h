@@ -75,6 +75,8 @@ private:
     // The library entry the file is, if it is one.
     std::string entry_name_of(const std::filesystem::path& path) const;
     void remember(const std::filesystem::path& path);
+    template <class Change>
+    bool change_library(Change change);
 
     PresetLibrary library_;
     Settings settings_;

@@ -39,22 +39,22 @@ PLATFORM_HEADER = re.compile(r"^(GLFW/|GL/|glad/|epoxy/|OpenGL/)")
 # Each library: the pattern of its headers and the one file that may include them.
 DOORS = {
     "OpenImageIO": (re.compile(r"^OpenImageIO/"), {"core/formats/image_io.cpp"}),
-    "nlohmann/json": (re.compile(r"^nlohmann/"), {"core/formats/preset_io.cpp"}),
+    "nlohmann/json": (re.compile(r"^nlohmann/"), {"core/formats/preset_io_json.h"}),
     "tinygltf": (re.compile(r"^tiny_gltf\.h$"), {"core/formats/gltf_tinygltf.h"}),
     "tinyobjloader": (re.compile(r"^tiny_obj_loader\.h$"), {"core/formats/mtl_io.cpp"}),
     "libpng": (re.compile(r"^png\.h$"), set()),  # none: OpenImageIO writes PNG
 }
-# tinygltf's door is a header so that the glTF code can be split by concern;
-# these, and only these, may open it.
-PRIVATE_HEADERS = {"core/formats/gltf_tinygltf.h": re.compile(r"^core/formats/gltf_[a-z_]+\.cpp$")}
+# tinygltf's and nlohmann/json's doors are private headers, so that the glTF
+# and preset code can be split by concern; these, and only these, may open them.
+PRIVATE_HEADERS = {
+    "core/formats/gltf_tinygltf.h": re.compile(r"^core/formats/gltf_[a-z_]+\.cpp$"),
+    "core/formats/preset_io_json.h": re.compile(r"^core/formats/preset_(io|io_read|io_write|overrides)\.cpp$"),
+}
 
 # Where the tree breaks a rule today. Each entry is (file, included header,
 # why it is tolerated); the check fails on any break not listed here AND on any
 # entry that no longer matches a break, so this list can only shrink.
 ALLOWED = [
-    # The contact sheet writes its image itself; moving the writing to
-    # core/formats (or the sheet up a room) removes this.
-    ("core/render/contact_sheet.h", "core/formats/image_io.h", "render includes formats"),
     # The shortcut table names keys by GLFW's key codes; ImGuiKey_ codes would
     # keep GLFW at the editor's edge.
     ("ui/shortcuts.cpp", "GLFW/glfw3.h", "ui includes GLFW"),

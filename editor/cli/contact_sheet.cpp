@@ -1,4 +1,4 @@
-#include "core/render/contact_sheet.h"
+#include "editor/cli/contact_sheet.h"
 
 #include <algorithm>
 #include <cmath>
