@@ -11,9 +11,13 @@ add_library(shadelab_core STATIC ${SHADELAB_CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(shadelab_core PUBLIC SHADELAB_VERSION="${PROJECT_VERSION}"
                            SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# PNG through libpng (formats/png_io.cpp); every other image format through
+# OpenImageIO, in a module loaded with dlopen() on first use (docs/startup.md).
+find_package(PNG REQUIRED)
 target_link_libraries(shadelab_core
   PUBLIC glm::glm Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF)
+  PRIVATE nlohmann_json::nlohmann_json PNG::PNG tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+include(${PROJECT_SOURCE_DIR}/cmake/oiio_module.cmake)
 # The SoA shading kernel: `omp simd` loops (no OpenMP run time), and no errno or
 # trap semantics, so that sqrt and the selects vectorise (docs/BENCHMARKS.md).
 set_source_files_properties(shading/illumination_batch.cpp PROPERTIES

@@ -1,12 +1,13 @@
-// The only file that includes OpenImageIO.
+// Images by extension: PNG through libpng (core/formats/png_io.cpp), every
+// other format through the OpenImageIO module, loaded on first use
+// (core/formats/oiio_loader.cpp, docs/startup.md).
 #include "core/formats/image_io.h"
 
 #include "core/formats/atomic_file.h"
 #include "core/formats/file_kind.h"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
+#include "core/formats/oiio/oiio_api.h"
+#include "core/formats/oiio_loader.h"
+#include "core/formats/png_io.h"
 
 #include <algorithm>
 #include <fstream>
@@ -19,15 +20,22 @@ namespace shadelab {
 namespace {
 
 constexpr const char* kPresetAttribute = "shadelab:preset";
+constexpr const char* kSoftware = "Shadelab";
 
-std::string nonempty(std::string text, const char* fallback) { return text.empty() ? fallback : text; }
+bool is_png(const std::filesystem::path& path) { return lower_extension(path) == ".png"; }
 
-// OpenImageIO's messages may hold several lines: one line, "; "-separated.
-std::string one_line(std::string text) {
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-    for (std::size_t i = 0; (i = text.find('\n', i)) != std::string::npos;) text.replace(i, 1, "; ");
-    return text;
+// The module's table, or an error naming the format that needs it and why it is not there.
+const ShadelabOiioApi& oiio_for(const std::filesystem::path& path, const char* verb) {
+    if (const ShadelabOiioApi* api = oiio_module()) return *api;
+    const std::string ext = lower_extension(path);
+    throw ImageIoError(path.string() + ": cannot " + verb + " " + (ext.empty() ? std::string("these") : ext) +
+                       " images: " + oiio_module_problem());
 }
+
+// A buffer for the module's messages.
+struct Message {
+    char text[1024] = "";
+};
 
 // A fresh name in `path`'s folder, for encode_image's private file.
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
@@ -78,16 +86,12 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
         }
         return;
     }
-    auto out = OIIO::ImageOutput::create(name);
-    if (!out) throw ImageIoError(name + ": no image format for the extension '" + path.extension().string() + "'");
+    const bool png = is_png(path);
+    const ShadelabOiioApi* oiio = png ? nullptr : &oiio_for(path, "write");
+    if (oiio && !oiio->can_write(name.c_str()))
+        throw ImageIoError(name + ": no image format for the extension '" + path.extension().string() + "'");
     const bool floating = is_float_format(path);
-    OIIO::TypeDesc type = floating ? OIIO::TypeDesc::FLOAT : options.bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
-    const std::string ext = lower_extension(path);
-    if (type == OIIO::TypeDesc::UINT16 && !supports_16_bits(path)) type = OIIO::TypeDesc::UINT8;
-    OIIO::ImageSpec spec(image.width, image.height, 3, type);
-    if (!options.preset_json.empty()) spec.attribute(kPresetAttribute, options.preset_json);
-    spec.attribute("Software", "Shadelab");
-    if (!floating) spec.attribute("oiio:ColorSpace", options.color_space);  // display values, shown as they are
+    const int bits = floating ? 32 : options.bits == 16 && supports_16_bits(path) ? 16 : 8;
 
     // Floating-point formats get radiance as it is, straight from the image (its pixels
     // are packed RGB floats: no copy); integer formats get display values in [0,1],
@@ -96,12 +100,12 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
     std::vector<std::uint8_t> bytes;
     std::vector<std::uint16_t> words;
     const void* data = image.pixels.data();
-    if (type == OIIO::TypeDesc::UINT16) {
+    if (bits == 16) {
         words.reserve(3 * image.pixels.size());
         for (const glm::vec3& p : image.pixels)
             for (int c = 0; c < 3; ++c) words.push_back(static_cast<std::uint16_t>(std::clamp(p[c], 0.0f, 1.0f) * 65535.0f + 0.5f));
         data = words.data();
-    } else if (type == OIIO::TypeDesc::UINT8) {
+    } else if (bits == 8) {
         bytes.reserve(3 * image.pixels.size());
         for (const glm::vec3& p : image.pixels)
             for (int c = 0; c < 3; ++c) bytes.push_back(to_display_byte(std::clamp(p[c], 0.0f, 1.0f)));
@@ -110,30 +114,81 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
 
     try {
         AtomicFile file(path);  // a temporary file beside `path`, renamed over it on commit
-        if (!out->open(file.temp_path().string(), spec))
-            throw ImageIoError(name + ": cannot write: " + nonempty(out->geterror(), "open failed"));
-        const bool written = out->write_image(type, data);
-        const bool closed = out->close();
-        if (!written || !closed) throw ImageIoError(name + ": cannot write: " + nonempty(out->geterror(), "write failed"));
+        if (png) {
+            PngWriteSpec spec;
+            spec.width = image.width;
+            spec.height = image.height;
+            spec.bits = bits;
+            spec.color_space = options.color_space;  // display values, shown as they are
+            // The same text as ever; the preset is UTF-8, which PNG keeps in iTXt only.
+            if (!options.preset_json.empty()) spec.texts.push_back({kPresetAttribute, options.preset_json, true});
+            spec.texts.push_back({"Software", kSoftware, false});
+            if (!options.color_space.empty()) spec.texts.push_back({"oiio:ColorSpace", options.color_space, false});
+            try {
+                write_png(file.temp_path(), spec, data);
+            } catch (const PngError& e) {
+                throw ImageIoError(name + ": cannot write: " + e.what());
+            }
+        } else {
+            Message message;
+            const int type = bits == 32 ? SHADELAB_OIIO_FLOAT : bits == 16 ? SHADELAB_OIIO_UINT16 : SHADELAB_OIIO_UINT8;
+            if (!oiio->write(name.c_str(), file.temp_path().c_str(), image.width, image.height, type, data,
+                             options.preset_json.c_str(), options.color_space.c_str(), message.text, sizeof message.text))
+                throw ImageIoError(message.text);
+        }
         file.commit();
     } catch (const AtomicFileError& e) {
         throw ImageIoError(e.what());
     }
 }
 
+namespace {
+
+// Samples of `channels` per pixel to RGB: grey fills all three, alpha is dropped.
+Image to_rgb(int width, int height, int channels, const std::vector<float>& data) {
+    Image image(width, height);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i)
+        for (int c = 0; c < 3; ++c) image.pixels[i][c] = data[i * channels + std::min(c, channels - 1)];
+    return image;
+}
+
+struct Samples {
+    int width = 0, height = 0, channels = 0;
+    std::vector<float> data;
+};
+
+float* allocate_samples(void* context, int width, int height, int channels) {
+    auto* samples = static_cast<Samples*>(context);
+    try {
+        samples->data.resize(std::size_t(width) * height * channels);
+    } catch (const std::bad_alloc&) {
+        return nullptr;
+    }
+    samples->width = width;
+    samples->height = height;
+    samples->channels = channels;
+    return samples->data.data();
+}
+
+}  // namespace
+
 Image read_image(const std::filesystem::path& path) {
     const std::string name = path.string();
-    auto in = OIIO::ImageInput::open(name);
-    if (!in) throw ImageIoError(name + ": cannot read image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw ImageIoError(name + ": empty image");
-    std::vector<float> data(std::size_t(spec.width) * spec.height * spec.nchannels);
-    if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
-        throw ImageIoError(name + ": cannot read image: " + in->geterror());
-    Image image(spec.width, spec.height);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i)
-        for (int c = 0; c < 3; ++c) image.pixels[i][c] = data[i * spec.nchannels + std::min(c, spec.nchannels - 1)];
-    return image;
+    if (is_png(path)) {
+        PngPixels png;
+        try {
+            png = read_png(path);
+        } catch (const PngError& e) {
+            throw ImageIoError(name + ": cannot read image: " + e.what());
+        }
+        // Opaque images only: with alpha, OpenImageIO's reading (it premultiplies) stays the rule.
+        if (png.channels == 1 || png.channels == 3) return to_rgb(png.width, png.height, png.channels, png.samples);
+    }
+    const ShadelabOiioApi& oiio = oiio_for(path, "read");
+    Samples samples;
+    Message message;
+    if (!oiio.read(name.c_str(), allocate_samples, &samples, message.text, sizeof message.text)) throw ImageIoError(message.text);
+    return to_rgb(samples.width, samples.height, samples.channels, samples.data);
 }
 
 bool supports_16_bits(const std::filesystem::path& path) {
@@ -142,9 +197,12 @@ bool supports_16_bits(const std::filesystem::path& path) {
 }
 
 bool can_write_format(const std::filesystem::path& path) {
-    if (is_device(path)) return OIIO::ImageOutput::create(device_format_name(path).string()) != nullptr;
-    if (path.extension().empty()) return false;
-    return OIIO::ImageOutput::create(path.string()) != nullptr;
+    const std::filesystem::path name = is_device(path) ? device_format_name(path) : path;
+    if (name.extension().empty()) return false;
+    if (is_png(name)) return true;
+    // Without the module, write_image says what is missing; here the format stays possible.
+    const ShadelabOiioApi* oiio = oiio_module();
+    return !oiio || oiio->can_write(name.c_str());
 }
 
 bool keeps_preset_metadata(const std::filesystem::path& path) {
@@ -209,42 +267,50 @@ void check_font(const TextStyle& style) {
 int text_width(std::string_view text, const TextStyle& style) {
     if (text.empty()) return 0;
     check_font(style);
-    const OIIO::ROI box = OIIO::ImageBufAlgo::text_size(drawable_text(text), style.size, style.font.string());
-    if (!box.defined()) throw ImageIoError("cannot measure text with the font " + style.font.string() + ": " + OIIO::geterror());
-    return box.width();
+    const ShadelabOiioApi& oiio = oiio_for(style.font, "draw labels with");
+    int width = 0;
+    Message message;
+    if (!oiio.text_width(drawable_text(text).c_str(), style.size, style.font.c_str(), &width, message.text, sizeof message.text))
+        throw ImageIoError(message.text);
+    return width;
 }
 
 void draw_text(Image& image, int x, int y, std::string_view text, const TextStyle& style) {
     if (text.empty() || image.width <= 0 || image.height <= 0) return;
     check_font(style);
-    // An ImageBuf over our own pixels: OpenImageIO draws straight into them.
-    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf buffer(spec, image.pixels.data());
+    const ShadelabOiioApi& oiio = oiio_for(style.font, "draw labels with");
     const float color[3] = {style.color.r, style.color.g, style.color.b};
-    if (!OIIO::ImageBufAlgo::render_text(buffer, x, y, drawable_text(text), style.size, style.font.string(), color,
-                                         OIIO::ImageBufAlgo::TextAlignX::Center, OIIO::ImageBufAlgo::TextAlignY::Center))
-        throw ImageIoError("cannot draw text with the font " + style.font.string() + ": " + buffer.geterror());
+    Message message;
+    if (!oiio.draw_text(&image.pixels.data()->x, image.width, image.height, x, y, drawable_text(text).c_str(), style.size,
+                        style.font.c_str(), color, message.text, sizeof message.text))
+        throw ImageIoError(message.text);
 }
+
+namespace {
+
+void store_text(void* context, const char* text, std::size_t size) { static_cast<std::string*>(context)->assign(text, size); }
+
+}  // namespace
 
 std::optional<std::string> read_preset_metadata(const std::filesystem::path& path) {
     const std::string name = path.string();
-    // Only the reader the extension names: ImageInput::open would hand a file
-    // that is not what its name says to every decoder OpenImageIO has, each of
-    // them another parser for a hostile file to reach.
-    const std::string ext = lower_extension(path);
-    auto in = ext.size() > 1 ? OIIO::ImageInput::create(ext.substr(1)) : nullptr;
-    if (!in) {
-        OIIO::geterror();  // create's "no such format" is ours to report
-        throw ImageIoError(name + ": cannot read image: no image format for the extension '" + path.extension().string() + "'");
+    if (is_png(path)) {
+        try {
+            std::optional<std::string> text = read_png_text(path, kPresetAttribute);
+            if (text && text->empty()) return std::nullopt;
+            return text;
+        } catch (const PngError& e) {
+            throw ImageIoError(name + ": cannot read image: " + e.what());
+        }
     }
-    OIIO::ImageSpec spec;
-    if (!in->open(name, spec))
-        throw ImageIoError(name + ": cannot read image: " +
-                           nonempty(one_line(in->geterror()), (std::string("not a valid ") + in->format_name() + " file").c_str()));
-    const std::string value = spec.get_string_attribute(kPresetAttribute);
-    in->close();
-    in->geterror();  // warnings of a damaged but readable file do not outlive it
-    if (value.empty()) return std::nullopt;
+    const ShadelabOiioApi& oiio = oiio_for(path, "read");
+    std::string value;
+    int found = 0;
+    Message message;
+    if (!oiio.read_attribute(name.c_str(), path.extension().c_str(), kPresetAttribute, &found, store_text, &value,
+                             message.text, sizeof message.text))
+        throw ImageIoError(message.text);
+    if (!found) return std::nullopt;
     return value;
 }
 

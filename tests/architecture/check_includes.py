@@ -38,11 +38,12 @@ PLATFORM_HEADER = re.compile(r"^(GLFW/|GL/|glad/|epoxy/|OpenGL/)")
 
 # Each library: the pattern of its headers and the one file that may include them.
 DOORS = {
-    "OpenImageIO": (re.compile(r"^OpenImageIO/"), {"core/formats/image_io.cpp"}),
+    # OpenImageIO's door is the module the core loads on first use (docs/startup.md).
+    "OpenImageIO": (re.compile(r"^OpenImageIO/"), {"core/formats/oiio/oiio_module.cpp"}),
     "nlohmann/json": (re.compile(r"^nlohmann/"), {"core/formats/preset_io.cpp"}),
     "tinygltf": (re.compile(r"^tiny_gltf\.h$"), {"core/formats/gltf_tinygltf.h"}),
     "tinyobjloader": (re.compile(r"^tiny_obj_loader\.h$"), {"core/formats/mtl_io.cpp"}),
-    "libpng": (re.compile(r"^png\.h$"), set()),  # none: OpenImageIO writes PNG
+    "libpng": (re.compile(r"^png\.h$"), {"core/formats/png_io.cpp"}),
 }
 # tinygltf's door is a header so that the glTF code can be split by concern;
 # these, and only these, may open it.
