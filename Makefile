@@ -108,6 +108,7 @@ bench: deps build/release/build.ninja
 	./build/release/bench/shadelab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 	  --summary=build/release/bench/summary.md $(BENCH_ARGS)
 	./build/release/bench/shadelab_peak_memory 2048
+	cmake --build --preset release -j $(JOBS) --target shadelab shadelab_oiio && bench/startup.sh build/release/editor/shadelab
 
 debug: deps build/debug/build.ninja
 	cmake --build --preset debug -j $(JOBS)

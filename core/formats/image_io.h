@@ -1,4 +1,7 @@
-// Reading and writing images. The format follows the file's extension.
+// Reading and writing images. The format follows the file's extension: PNG
+// through libpng, every other format through OpenImageIO, whose module is
+// loaded on first use (docs/startup.md); without the module those formats are
+// an ImageIoError that names the format and where the module was looked for.
 #pragma once
 
 #include "core/render/image.h"
@@ -37,14 +40,15 @@ struct ImageWriteOptions {
 // Throws ImageIoError.
 void write_image(const std::filesystem::path& path, const Image& image, const ImageWriteOptions& options = {});
 
-// Reads any format OpenImageIO reads, as floats in the file's own scale
+// Reads PNG, and any format OpenImageIO reads, as floats in the file's own scale
 // (8-bit 255 reads as 1.0). Throws ImageIoError.
 Image read_image(const std::filesystem::path& path);
 
 // True for the integer formats write_image writes with 16 bits when asked (PNG, TIFF).
 bool supports_16_bits(const std::filesystem::path& path);
 
-// True when OpenImageIO has a writer for the file's extension.
+// True for PNG, and when OpenImageIO has a writer for the file's extension
+// (or its module is missing: write_image then says so).
 bool can_write_format(const std::filesystem::path& path);
 
 // True for formats whose files keep write_image's preset metadata on reading
