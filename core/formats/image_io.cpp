@@ -24,12 +24,16 @@ constexpr const char* kSoftware = "Shadelab";
 
 bool is_png(const std::filesystem::path& path) { return lower_extension(path) == ".png"; }
 
-// The module's table, or an error naming the format that needs it and why it is not there.
-const ShadelabOiioApi& oiio_for(const std::filesystem::path& path, const char* verb) {
+// The module's table, or an error that says what needed it and why it is not there.
+const ShadelabOiioApi& oiio_or_throw(const std::string& what) {
     if (const ShadelabOiioApi* api = oiio_module()) return *api;
+    throw ImageIoError(what + ": " + oiio_module_problem());
+}
+
+// ... for a file: names the format.
+const ShadelabOiioApi& oiio_for(const std::filesystem::path& path, const char* verb) {
     const std::string ext = lower_extension(path);
-    throw ImageIoError(path.string() + ": cannot " + verb + " " + (ext.empty() ? std::string("these") : ext) +
-                       " images: " + oiio_module_problem());
+    return oiio_or_throw(path.string() + ": cannot " + verb + " " + (ext.empty() ? std::string("these") : ext) + " images");
 }
 
 // A buffer for the module's messages.
@@ -267,7 +271,7 @@ void check_font(const TextStyle& style) {
 int text_width(std::string_view text, const TextStyle& style) {
     if (text.empty()) return 0;
     check_font(style);
-    const ShadelabOiioApi& oiio = oiio_for(style.font, "draw labels with");
+    const ShadelabOiioApi& oiio = oiio_or_throw("cannot draw labels");
     int width = 0;
     Message message;
     if (!oiio.text_width(drawable_text(text).c_str(), style.size, style.font.c_str(), &width, message.text, sizeof message.text))
@@ -278,7 +282,7 @@ int text_width(std::string_view text, const TextStyle& style) {
 void draw_text(Image& image, int x, int y, std::string_view text, const TextStyle& style) {
     if (text.empty() || image.width <= 0 || image.height <= 0) return;
     check_font(style);
-    const ShadelabOiioApi& oiio = oiio_for(style.font, "draw labels with");
+    const ShadelabOiioApi& oiio = oiio_or_throw("cannot draw labels");
     const float color[3] = {style.color.r, style.color.g, style.color.b};
     Message message;
     if (!oiio.draw_text(&image.pixels.data()->x, image.width, image.height, x, y, drawable_text(text).c_str(), style.size,
