@@ -1,9 +1,13 @@
 // shadelab: the material editor, and the same renderer on the command line.
-// With a subcommand it runs headless; with none it opens the editor.
+// With a subcommand it runs headless; with none (or with a FILE) it opens the editor.
 #include "editor/cli/commands.h"
+#include "editor/cli/parse_errors.h"
 
 #ifdef SHADELAB_HAS_GUI
+#include "core/library/preset_library.h"
 #include "editor/app.h"
+#include "editor/cli/conventions.h"
+#include "editor/cli/editor_input.h"
 #endif
 
 #include <iostream>
@@ -11,7 +15,7 @@
 int main(int argc, char** argv) {
     using namespace shadelab::cli;
     CLI::App app{"Shadelab " SHADELAB_VERSION ": a Phong / Blinn-Phong material editor with a CPU renderer.\n"
-                 "Without a subcommand, opens the editor.",
+                 "Without a subcommand, opens the editor (on FILE, a preset file or a library name, if given).",
                  "shadelab"};
     app.set_version_flag("--version", std::string("shadelab ") + SHADELAB_VERSION);
     app.require_subcommand(0, 1);
@@ -23,27 +27,53 @@ int main(int argc, char** argv) {
     add_export_mtl_command(app, exit_code);
 #ifdef SHADELAB_HAS_GUI
     shadelab::editor::AppOptions editor;
-    std::string size;
-    app.add_option("--preset", editor.preset, "Editor: open this preset")->check(CLI::ExistingFile);
+    std::string size, file;
+    Verbosity verbosity;
+    bool dry_run = false;
+    app.add_option("FILE", file, "Editor: open this preset (a file or a library name)");
+    CLI::Option* preset = app.add_option("--preset", editor.preset, "Editor: open this preset")->check(CLI::ExistingFile);
     app.add_option("--screenshot", editor.screenshot, "Editor: save the window to this PNG once the preview is rendered, then exit");
     app.add_option("--frames", editor.frames, "Editor: with --screenshot, draw at least N frames first")->check(CLI::Range(1, 100000));
     app.add_option("--size", size, "Editor: the window size, WIDTHxHEIGHT");
     app.add_option("--frame-log", editor.frame_log, "Editor: write a line per drawn frame to FILE (the render serial submitted and shown)");
+    add_verbosity_flags(app, verbosity);
     // Test hooks (with --screenshot): the preview texture's pixels, the widgets' rectangles.
     app.add_option("--dump-preview", editor.dump_preview)->group("");
     app.add_option("--dump-layout", editor.dump_layout)->group("");
+    // Test hook: print what the editor would open, and exit without a window.
+    app.add_flag("--dry-run-editor", dry_run)->group("");
 #endif
+    const std::vector<std::string> args(argv + 1, argv + argc);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int printed = app.exit(e);  // prints help, the version, or the error and the usage hint
-        return printed == 0 ? kExitOk : kExitBadInput;
+        return report_parse_error(app, e, args);
     }
     if (!app.get_subcommands().empty()) return exit_code;
 #ifdef SHADELAB_HAS_GUI
     if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &editor.window_width, &editor.window_height) != 2) {
         std::cerr << "shadelab: --size: expected WIDTHxHEIGHT, got \"" << size << "\"\n";
         return kExitBadInput;
+    }
+    if (!file.empty()) {
+        if (preset->count() > 0) {
+            std::cerr << "shadelab: give the preset as FILE or as --preset, not both\n";
+            return kExitBadInput;
+        }
+        std::vector<std::string> subcommands;
+        for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+            subcommands.push_back(sub->get_name());
+        const EditorInput input = editor_input(file, shadelab::PresetLibrary::from_environment(), subcommands);
+        if (!input.error.empty()) {
+            std::cerr << "shadelab: " << input.error << "\n";
+            return kExitBadInput;
+        }
+        detail(verbosity, "", input.how);
+        editor.preset = input.preset;
+    }
+    if (dry_run) {
+        std::cout << "preset: " << editor.preset.string() << "\n";
+        return kExitOk;
     }
     return shadelab::editor::run_editor(editor);
 #else

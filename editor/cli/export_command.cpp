@@ -1,4 +1,4 @@
-// shadelab export PRESET.json -o OUT.gltf|OUT.glb: the preset's material as a
+// shadelab export INPUT -o OUT.gltf|OUT.glb (INPUT: a preset file or a library name): the preset's material as a
 // glTF 2.0 asset on a preview mesh (docs/gltf.md).
 #include "editor/cli/commands.h"
 
@@ -8,6 +8,8 @@
 #include "core/formats/gltf_io.h"
 #include "core/formats/mesh_source.h"
 #include "core/formats/preset_io.h"
+#include "core/library/preset_library.h"
+#include "editor/cli/conventions.h"
 
 #include <iostream>
 #include <memory>
@@ -23,9 +25,17 @@ struct ExportOptions {
     bool no_mesh = false;
     bool lights = false;
     double metallic = 0.0;
+    Verbosity verbosity;
 };
 
-int run_export(const ExportOptions& options) {
+int run_export(ExportOptions options) {
+    const ResolvedInput input = resolve_input(options.preset, PresetLibrary::from_environment());
+    detail(options.verbosity, "export", input.how);
+    if (!input.found) {
+        std::cerr << "shadelab export: " << not_found_message(options.preset) << "\n";
+        return kExitBadInput;
+    }
+    options.preset = input.path;
     const std::string ext = lower_extension(options.output);
     if (ext != ".gltf" && ext != ".glb") {
         std::cerr << "shadelab export: " << options.output << ": the output must end in .gltf or .glb\n";
@@ -71,12 +81,11 @@ int run_export(const ExportOptions& options) {
         std::cerr << "shadelab export: " << e.what() << "\n";
         return kExitFailure;
     }
-    for (const std::string& w : warnings) std::cerr << "shadelab export: warning: " << w << "\n";
-    std::cout << "wrote " << options.output << ": material \"" << (preset.name.empty() ? "Shadelab material" : preset.name)
-              << "\"";
-    if (gltf.mesh) std::cout << " on " << gltf.mesh->triangle_count() << " triangles";
-    if (gltf.lights) std::cout << ", with the lights and the camera";
-    std::cout << "\n";
+    for (const std::string& w : warnings) status(options.verbosity, "export", "warning: " + w);
+    std::string line = "wrote " + options.output + ": material \"" + (preset.name.empty() ? "Shadelab material" : preset.name) + "\"";
+    if (gltf.mesh) line += " on " + std::to_string(gltf.mesh->triangle_count()) + " triangles";
+    if (gltf.lights) line += ", with the lights and the camera";
+    status(options.verbosity, "export", line);
     return kExitOk;
 }
 
@@ -89,11 +98,11 @@ void add_export_command(CLI::App& app, int& exit_code) {
         "\nThe material maps onto glTF's metallic-roughness model with KHR_materials_specular;\n"
         "the exact preset is kept in the material's extras (docs/gltf.md).\n"
         "\nExamples:\n"
-        "  shadelab export presets/materials/gold.json -o gold.glb\n"
+        "  shadelab export gold -o gold.glb              # a library preset\n"
         "  shadelab export gold.json -o gold.gltf --mesh torus --lights\n"
         "  shadelab export gold.json -o gold.glb --mesh chair.glb\n"
         "  shadelab export gold.json -o gold-material.gltf --no-mesh\n");
-    command->add_option("preset", options->preset, "The preset file (JSON)")->required()->check(CLI::ExistingFile);
+    command->add_option("INPUT", options->preset, "A preset file (JSON), or a library name")->required();
     command->add_option("-o,--output", options->output, "The asset to write: OUT.gltf (JSON, buffer embedded) or OUT.glb")
         ->required();
     CLI::Option* mesh = command->add_option(
@@ -103,6 +112,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
                       "Also write the scene's lights (KHR_lights_punctual) and its camera");
     command->add_option("--metallic", options->metallic, "metallicFactor, 0 to 1 (default 0: kd and ks are kept exactly)")
         ->check(CLI::Range(0.0, 1.0));
+    add_verbosity_flags(*command, options->verbosity);
     command->callback([options, &exit_code] { exit_code = run_export(*options); });
 }
 

@@ -1,10 +1,11 @@
-// shadelab export-mtl PRESET -o OUT.mtl: a preset's material as Wavefront MTL.
+// shadelab export-mtl INPUT -o OUT.mtl (INPUT: a preset file or a library name): a preset's material as Wavefront MTL.
 #include "editor/cli/commands.h"
 
 #include "core/formats/atomic_file.h"
 #include "core/formats/mtl_io.h"
 #include "core/formats/preset_io.h"
 #include "core/library/preset_library.h"
+#include "editor/cli/conventions.h"
 
 #include <iostream>
 #include <memory>
@@ -15,23 +16,27 @@ namespace {
 
 struct ExportMtlOptions {
     std::string preset, output;
+    Verbosity verbosity;
 };
 
 int run_export_mtl(const ExportMtlOptions& o) {
     const char* prefix = "shadelab export-mtl: ";
     Preset preset;
     std::vector<std::string> warnings;
-    const bool is_file = o.preset.find('/') != std::string::npos || std::filesystem::path(o.preset).extension() == ".json";
+    const ResolvedInput input = resolve_input(o.preset, PresetLibrary::from_environment());
+    detail(o.verbosity, "export-mtl", input.how);
+    if (!input.found) {
+        std::cerr << prefix << not_found_message(o.preset) << "\n";
+        return kExitBadInput;
+    }
+    const bool is_file = !input.library;
     try {
-        preset = is_file ? load_preset(o.preset, &warnings) : PresetLibrary::from_environment().load(o.preset, &warnings);
+        preset = load_preset(input.path, &warnings);
     } catch (const PresetError& e) {
         std::cerr << prefix << e.what() << "\n";
         return kExitBadInput;
-    } catch (const LibraryError& e) {
-        std::cerr << prefix << e.what() << "\n";
-        return kExitBadInput;
     }
-    for (const std::string& w : warnings) std::cerr << prefix << "warning: " << w << "\n";
+    for (const std::string& w : warnings) status(o.verbosity, "export-mtl", "warning: " + w);
     if (!preset.material) {
         std::cerr << prefix << o.preset << ": has no material to export (it is a scene-only preset)\n";
         return kExitBadInput;
@@ -50,7 +55,7 @@ int run_export_mtl(const ExportMtlOptions& o) {
         std::cerr << prefix << e.what() << "\n";
         return kExitFailure;
     }
-    std::cout << "wrote " << o.output << " (newmtl " << name << ")\n";
+    status(o.verbosity, "export-mtl", "wrote " + o.output + " (newmtl " + name + ")");
     return kExitOk;
 }
 
@@ -62,10 +67,11 @@ void add_export_mtl_command(CLI::App& app, int& exit_code) {
     cmd->footer(
         "\nKa, Kd, Ks are ka, kd, ks; Ns is the shininess n; illum 2 (illum 1 when ks = 0).\n"
         "Examples:\n"
-        "  shadelab export-mtl presets/materials/gold.json -o gold.mtl\n"
+        "  shadelab export-mtl gold -o gold.mtl\n"
         "  shadelab export-mtl jade -o -        # a library preset, to standard output\n");
-    cmd->add_option("preset", o->preset, "A preset file, or a library name")->required();
+    cmd->add_option("INPUT", o->preset, "A preset file, or a library name")->required();
     cmd->add_option("-o,--output", o->output, "The .mtl file to write (- for standard output)")->required();
+    add_verbosity_flags(*cmd, o->verbosity);
     cmd->callback([o, &exit_code] { exit_code = run_export_mtl(*o); });
 }
 

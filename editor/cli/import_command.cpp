@@ -3,6 +3,7 @@
 #include "editor/cli/importers.h"
 
 #include "core/formats/file_kind.h"
+#include "core/library/preset_library.h"
 
 #include <filesystem>
 #include <iostream>
@@ -29,6 +30,17 @@ constexpr Importer kImporters[] = {
 };
 
 int run_import(const ImportRequest& request) {
+    const ResolvedInput input = resolve_input(request.input, PresetLibrary::from_environment());
+    detail(request.verbosity, "import", input.how);
+    if (!input.found) {
+        std::cerr << "shadelab import: " << not_found_message(request.input) << "\n";
+        return kExitBadInput;
+    }
+    if (input.library) {
+        std::cerr << "shadelab import: " << request.input << ": is the library preset " << input.path
+                  << ", already a preset (shadelab preset show " << request.input << " prints it)\n";
+        return kExitBadInput;
+    }
     const std::string ext = lower_extension(request.input);
     for (const Importer& importer : kImporters)
         if (importer.extension == ext) return importer.run(request);
@@ -55,12 +67,13 @@ void add_import_command(CLI::App& app, int& exit_code) {
                    "  shadelab import render.exr                 # ... printed on standard output\n"
                    "  shadelab import gold.glb -o gold.json       # a glTF material as a preset file\n"
                    "  shadelab import scene.gltf --material 2 -o chair.json\n");
-    import->add_option("file", request->input, "The file to import")->required()->check(CLI::ExistingFile);
+    import->add_option("INPUT", request->input, "The file to import")->required();
     import->add_option("-o,--output", request->output_dir,
                        "The folder to write presets into (default: the user library, $XDG_DATA_HOME/shadelab/presets)");
     import->add_option("--material", request->material,
                        "glTF: which material, by name or index (listed when the file has several)");
     import->add_flag("-f,--force", request->force, "Replace presets that exist (the old ones are kept as .bak)");
+    add_verbosity_flags(*import, request->verbosity);
     import->callback([request, &exit_code] { exit_code = run_import(*request); });
 }
 

@@ -87,16 +87,16 @@ int import_gltf(const ImportRequest& request) {
         std::cerr << "shadelab import: " << material.error << "\n";
         return kExitBadInput;
     }
-    for (const std::string& w : material.warnings) std::cerr << "shadelab import: warning: " << w << "\n";
+    for (const std::string& w : material.warnings) status(request.verbosity, "import", "warning: " + w);
     try {
         write_file_atomically(options.output, format_preset(*material.preset));
     } catch (const AtomicFileError& e) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitFailure;
     }
-    std::cout << "wrote " << options.output << ": \"" << material.preset->name << "\" from materials[" << chosen << "] ("
-              << (material.from_shadelab ? "the Shadelab preset in its extras, exact" : "the inverse mapping of docs/gltf.md")
-              << ")\n";
+    status(request.verbosity, "import",
+           "wrote " + options.output + ": \"" + material.preset->name + "\" from materials[" + std::to_string(chosen) + "] (" +
+               (material.from_shadelab ? "the Shadelab preset in its extras, exact" : "the inverse mapping of docs/gltf.md") + ")");
     return kExitOk;
 }
 

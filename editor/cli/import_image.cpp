@@ -34,7 +34,7 @@ int import_image(const ImportRequest& options) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitBadInput;
     }
-    for (const std::string& w : warnings) std::cerr << "shadelab import: warning: " << w << "\n";
+    for (const std::string& w : warnings) status(options.verbosity, "import", "warning: " + w);
     const std::string canonical = format_preset(preset);
     if (options.output_dir.empty() || options.output_dir == "-") {
         std::fwrite(canonical.data(), 1, canonical.size(), stdout);
@@ -50,6 +50,7 @@ int import_image(const ImportRequest& options) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitFailure;
     }
+    status(options.verbosity, "import", "wrote " + target.string() + ": \"" + preset.name + "\"");
     return kExitOk;
 }
 

@@ -20,7 +20,7 @@ int import_mtl(const ImportRequest& request) {
         std::cerr << prefix << e.what() << "\n";
         return kExitBadInput;
     }
-    for (const std::string& w : warnings) std::cerr << prefix << "warning: " << w << "\n";
+    for (const std::string& w : warnings) status(request.verbosity, "import", "warning: " + w);
 
     // A folder given with -o is a library of its own: the same naming, refusal and backups.
     try {
@@ -36,7 +36,7 @@ int import_mtl(const ImportRequest& request) {
             for (int n = 2; used.count(name); ++n) name = safe + "-" + std::to_string(n);
             used.insert(name);
             if (name != preset.name)
-                std::cerr << prefix << "note: \"" << preset.name << "\" is saved as the file name \"" << name << ".json\"\n";
+                status(request.verbosity, "import", "note: \"" + preset.name + "\" is saved as the file name \"" + name + ".json\"");
             const std::filesystem::path path = library.user_path(name);
             if (std::filesystem::exists(path) && !request.force) {
                 std::cerr << prefix << path.string() << ": exists; not replaced (use --force, which keeps a .bak)\n";
@@ -44,7 +44,7 @@ int import_mtl(const ImportRequest& request) {
                 continue;
             }
             library.save(name, preset);
-            std::cout << "imported \"" << preset.name << "\" -> " << path.string() << "\n";
+            status(request.verbosity, "import", "imported \"" + preset.name + "\" -> " + path.string());
         }
         return code;
     } catch (const LibraryError& e) {

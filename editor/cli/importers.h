@@ -1,10 +1,12 @@
 // The formats `shadelab import FILE` reads, chosen by FILE's extension.
 //
 // To add a format: write `int import_<format>(const ImportRequest&)` in its own
-// editor/commands/import_<format>.cpp (print what it made, return an exit code
+// editor/commands/import_<format>.cpp (say what it made with status(), return an exit code
 // of commands.h), declare it here, and add one row to kImporters in
 // import_command.cpp.
 #pragma once
+
+#include "editor/cli/conventions.h"
 
 #include <string>
 
@@ -15,6 +17,7 @@ struct ImportRequest {
     std::string output_dir;  // where the presets go; empty: the user library
     bool force = false;      // replace presets that already exist (keeping a .bak)
     std::string material;    // glTF: which material, by name or index
+    Verbosity verbosity;     // -q/-v: status lines and warnings on standard error
 };
 
 // Wavefront .mtl: one material preset per newmtl (editor/cli/import_mtl.cpp).

@@ -5,6 +5,7 @@
 #include "core/formats/atomic_file.h"
 #include "core/formats/preset_io.h"
 #include "core/library/preset_library.h"
+#include "editor/cli/conventions.h"
 
 #include <algorithm>
 #include <iostream>
@@ -20,17 +21,21 @@ struct PresetOptions {
     std::string name, new_name, file;
     std::vector<std::string> files;
     bool force = false;
+    Verbosity verbosity;
 };
 
 const char* kPrefix = "shadelab preset: ";
 
-// True when `text` names a file rather than a library preset.
-bool looks_like_path(const std::string& text) {
-    return text.find('/') != std::string::npos || (text.size() > 5 && text.substr(text.size() - 5) == ".json");
+void print_warnings(const Verbosity& v, const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings) status(v, "preset", "warning: " + w);
 }
 
-void print_warnings(const std::vector<std::string>& warnings) {
-    for (const std::string& w : warnings) std::cerr << kPrefix << "warning: " << w << "\n";
+// A file, or the library preset a name names (an existing file wins).
+std::string input_file(const PresetOptions& o, const std::string& input) {
+    const ResolvedInput resolved = resolve_input(input, PresetLibrary::from_environment());
+    detail(o.verbosity, "preset", resolved.how);
+    if (!resolved.found) throw LibraryError(not_found_message(input));
+    return resolved.path;
 }
 
 // Runs `body`, turning the library's and the loader's errors into messages and exit codes.
@@ -59,7 +64,7 @@ std::string contents(const LibraryEntry& e) {
     return e.has_material ? "material" : e.has_scene ? "scene" : "empty";
 }
 
-int run_list() {
+int run_list(const PresetOptions& o) {
     const PresetLibrary library = PresetLibrary::from_environment();
     const std::vector<LibraryEntry> entries = library.list();
     std::size_t width = 4;
@@ -73,7 +78,7 @@ int run_list() {
         std::cout << pad(e.name, width) << "  " << pad(e.category, 9) << "  " << pad(contents(e), 14) << "  " << e.title
                   << (e.shadows_shipped ? "  (shadows the shipped preset)" : "") << "\n";
         if (!e.problem.empty()) {
-            std::cerr << kPrefix << "warning: " << e.problem << "\n";
+            status(o.verbosity, "preset", "warning: " + e.problem);
             ++problems;
         }
     }
@@ -84,9 +89,8 @@ int run_list() {
 int run_show(const PresetOptions& o) {
     return guarded([&] {
         std::vector<std::string> warnings;
-        const Preset preset = looks_like_path(o.name) ? load_preset(o.name, &warnings)
-                                                      : PresetLibrary::from_environment().load(o.name, &warnings);
-        print_warnings(warnings);
+        const Preset preset = load_preset(input_file(o, o.name), &warnings);
+        print_warnings(o.verbosity, warnings);
         std::cout << format_preset(preset);
         return kExitOk;
     });
@@ -94,7 +98,11 @@ int run_show(const PresetOptions& o) {
 
 int run_validate(const PresetOptions& o) {
     int bad = 0;
-    for (const std::string& file : o.files) {
+    const PresetLibrary library = PresetLibrary::from_environment();
+    for (const std::string& input : o.files) {
+        const ResolvedInput resolved = resolve_input(input, library);
+        detail(o.verbosity, "preset", resolved.how);
+        const std::string& file = resolved.path;
         std::vector<std::string> warnings;
         std::vector<PresetError> problems;
         try {
@@ -102,13 +110,13 @@ int run_validate(const PresetOptions& o) {
         } catch (const PresetError& e) {  // missing or unreadable
             problems.push_back(e);
         }
-        print_warnings(warnings);
-        // A line per problem: "<file>: <field path>: <reason>".
-        for (const PresetError& e : problems) std::cerr << e.what() << "\n";
+        print_warnings(o.verbosity, warnings);
+        // A line per problem: "shadelab preset: <file>: <field path>: <reason>".
+        for (const PresetError& e : problems) std::cerr << kPrefix << e.what() << "\n";
         if (problems.empty()) std::cout << file << ": ok\n";
         else ++bad;
     }
-    if (bad > 0) std::cerr << bad << " of " << o.files.size() << " files are not valid presets\n";
+    if (bad > 0) std::cerr << kPrefix << bad << " of " << o.files.size() << " files are not valid presets\n";
     return bad > 0 ? kExitBadInput : kExitOk;
 }
 
@@ -116,7 +124,7 @@ int run_save(const PresetOptions& o) {
     return guarded([&] {
         std::vector<std::string> warnings;
         Preset preset = load_preset(o.file, &warnings);
-        print_warnings(warnings);
+        print_warnings(o.verbosity, warnings);
         const PresetLibrary library = PresetLibrary::from_environment();
         std::string name = o.name;
         if (name.empty()) name = sanitise_preset_name(preset.name.empty() ? fs::path(o.file).stem().string() : preset.name);
@@ -126,8 +134,9 @@ int run_save(const PresetOptions& o) {
             throw LibraryError("a user preset named \"" + name + "\" already exists (" + library.user_path(name).string() +
                                "); use --force to replace it (the old one is kept as .bak)");
         const fs::path path = library.save(name, preset);
-        std::cout << "saved \"" << name << "\" to " << path.string()
-                  << (exists ? " (previous version kept as " + backup_path(path).string() + ")" : "") << "\n";
+        status(o.verbosity, "preset",
+               "saved \"" + name + "\" to " + path.string() +
+                   (exists ? " (previous version kept as " + backup_path(path).string() + ")" : ""));
         return kExitOk;
     });
 }
@@ -135,7 +144,7 @@ int run_save(const PresetOptions& o) {
 int run_rename(const PresetOptions& o) {
     return guarded([&] {
         const fs::path path = PresetLibrary::from_environment().rename(o.name, o.new_name);
-        std::cout << "renamed \"" << o.name << "\" to \"" << o.new_name << "\": " << path.string() << "\n";
+        status(o.verbosity, "preset", "renamed \"" + o.name + "\" to \"" + o.new_name + "\": " + path.string());
         return kExitOk;
     });
 }
@@ -143,7 +152,7 @@ int run_rename(const PresetOptions& o) {
 int run_duplicate(const PresetOptions& o) {
     return guarded([&] {
         const fs::path path = PresetLibrary::from_environment().duplicate(o.name, o.new_name);
-        std::cout << "duplicated \"" << o.name << "\" as \"" << o.new_name << "\": " << path.string() << "\n";
+        status(o.verbosity, "preset", "duplicated \"" + o.name + "\" as \"" + o.new_name + "\": " + path.string());
         return kExitOk;
     });
 }
@@ -152,8 +161,9 @@ int run_delete(const PresetOptions& o) {
     return guarded([&] {
         const PresetLibrary library = PresetLibrary::from_environment();
         library.remove(o.name);
-        std::cout << "deleted \"" << o.name << "\" (kept as " << backup_path(library.user_path(o.name)).string() << ")\n";
-        if (auto shipped = library.find(o.name)) std::cout << "the shipped preset \"" << o.name << "\" is visible again\n";
+        status(o.verbosity, "preset", "deleted \"" + o.name + "\" (kept as " + backup_path(library.user_path(o.name)).string() + ")");
+        if (auto shipped = library.find(o.name))
+            status(o.verbosity, "preset", "the shipped preset \"" + o.name + "\" is visible again");
         return kExitOk;
     });
 }
@@ -164,7 +174,7 @@ int run_format(const PresetOptions& o) {
         const int code = guarded([&] {
             std::vector<std::string> warnings;
             const Preset preset = load_preset(file, &warnings);
-            print_warnings(warnings);
+            print_warnings(o.verbosity, warnings);
             write_file_atomically(file, format_preset(preset));
             return kExitOk;
         });
@@ -187,39 +197,45 @@ void add_preset_command(CLI::App& app, int& exit_code) {
         "  shadelab preset validate my.json other.json\n"
         "  shadelab preset save my.json --name \"My gold\"\n");
 
-    preset->add_subcommand("list", "List the shipped and the user presets")->callback([&exit_code] { exit_code = run_list(); });
+    CLI::App* list = preset->add_subcommand("list", "List the shipped and the user presets");
+    list->callback([o, &exit_code] { exit_code = run_list(*o); });
 
     CLI::App* show = preset->add_subcommand("show", "Print a preset (a library name or a file) in canonical form");
-    show->add_option("name", o->name, "A library name (e.g. gold) or a .json file")->required();
+    show->add_option("INPUT", o->name, "A library name (e.g. gold) or a .json file")->required();
     show->callback([o, &exit_code] { exit_code = run_show(*o); });
 
     CLI::App* validate = preset->add_subcommand("validate", "Check preset files; exit 2 with one line per bad file");
-    validate->add_option("files", o->files, "Preset files")->required();
+    validate->add_option("INPUT", o->files, "Preset files or library names")->required();
     validate->callback([o, &exit_code] { exit_code = run_validate(*o); });
 
     CLI::App* save = preset->add_subcommand("save", "Save a preset file into the user library");
-    save->add_option("file", o->file, "The preset file")->required();
+    save->add_option("FILE", o->file, "The preset file")->required();
     save->add_option("-n,--name", o->name, "The library name (default: the preset's own name)");
     save->add_flag("-f,--force", o->force, "Replace a user preset of the same name (keeping a .bak)");
     save->callback([o, &exit_code] { exit_code = run_save(*o); });
 
     CLI::App* rename = preset->add_subcommand("rename", "Rename a user preset");
-    rename->add_option("name", o->name, "The user preset")->required();
-    rename->add_option("new_name", o->new_name, "Its new name")->required();
+    rename->add_option("NAME", o->name, "The user preset")->required();
+    rename->add_option("NEW_NAME", o->new_name, "Its new name")->required();
     rename->callback([o, &exit_code] { exit_code = run_rename(*o); });
 
     CLI::App* duplicate = preset->add_subcommand("duplicate", "Copy a preset (user or shipped) to a new user preset");
-    duplicate->add_option("name", o->name, "The preset to copy")->required();
-    duplicate->add_option("new_name", o->new_name, "The new user preset")->required();
+    duplicate->add_option("NAME", o->name, "The preset to copy")->required();
+    duplicate->add_option("NEW_NAME", o->new_name, "The new user preset")->required();
     duplicate->callback([o, &exit_code] { exit_code = run_duplicate(*o); });
 
     CLI::App* remove = preset->add_subcommand("delete", "Delete a user preset (kept as <name>.json.bak)");
-    remove->add_option("name", o->name, "The user preset")->required();
+    remove->add_option("NAME", o->name, "The user preset")->required();
     remove->callback([o, &exit_code] { exit_code = run_delete(*o); });
 
     CLI::App* format = preset->add_subcommand("format", "Rewrite preset files in canonical form, in place");
-    format->add_option("files", o->files, "Preset files")->required();
+    format->add_option("FILE", o->files, "Preset files")->required();
     format->callback([o, &exit_code] { exit_code = run_format(*o); });
+
+    // -q/-v after any of them ("preset list -q") or before ("preset -q list").
+    add_verbosity_flags(*preset, o->verbosity);
+    for (CLI::App* sub : {list, show, validate, save, rename, duplicate, remove, format})
+        add_verbosity_flags(*sub, o->verbosity);
 }
 
 }  // namespace shadelab::cli

@@ -20,8 +20,8 @@ double since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The folders an output goes into, below its root (docs/cli.md: --out-dir is
-// created, a folder named by -o alone must exist).
+// The folders an output goes into, below its root (docs/cli.md: --out-dir and
+// a template's folders are created, the folder of a plain -o FILE must exist).
 void create_folders(const RenderJob& job) {
     const std::filesystem::path parent = job.output.parent_path();
     if (parent.empty()) return;

@@ -6,6 +6,8 @@
 
 #include "core/render/contact_sheet.h"
 #include "core/formats/image_io.h"
+#include "core/library/preset_library.h"
+#include "editor/cli/conventions.h"
 #include "editor/cli/render_batch.h"
 #include "editor/cli/render_options.h"
 #include "editor/cli/render_plan.h"
@@ -61,7 +63,14 @@ JobResult write_contact_sheet(const RenderPlan& plan, const std::vector<JobResul
     return sheet;
 }
 
-int run_render(const RenderRequest& r) {
+int run_render(RenderRequest r) {
+    const Verbosity verbosity{r.quiet, r.verbose};
+    const PresetLibrary library = PresetLibrary::from_environment();
+    for (std::string& input : r.inputs) {
+        const ResolvedInput resolved = resolve_input(input, library);
+        detail(verbosity, "render", resolved.how);
+        input = resolved.path;
+    }
     std::string stdin_text;
     if (std::find(r.inputs.begin(), r.inputs.end(), "-") != r.inputs.end())
         stdin_text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
@@ -77,6 +86,7 @@ int run_render(const RenderRequest& r) {
     report_options.json = r.json;
     report_options.stats = r.stats;
     report_options.quiet = r.quiet;
+    report_options.verbose = r.verbose;
     report_options.bar = isatty(STDERR_FILENO) != 0;
     RenderReport report(plan.jobs.size(), report_options);
     for (const BadInput& bad : plan.bad_inputs) report.bad_input(bad);

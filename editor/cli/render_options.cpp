@@ -2,6 +2,7 @@
 
 #include "core/model/enum_names.h"
 #include "core/model/model.h"
+#include "editor/cli/conventions.h"
 
 namespace shadelab::cli {
 
@@ -30,12 +31,14 @@ Outputs:
                      (preset name), {index}, {frame}, {shading},
                      {specular_model}, {viewer}, {overflow}, {mesh}, {width},
                      {height}; the result never leaves the template's folder
-  --out-dir DIR      outputs go into DIR, named by -o (default {name}.png)
+  --out-dir DIR      outputs go into DIR, named by -o (default {name}.png);
+                     DIR and a template's folders are created
   -o -               the image on standard output (--format picks the format)
   an input of -      reads the preset from standard input
+  an input that is not a file is a library name (shadelab preset list)
 
 Examples:
-  shadelab render presets/materials/gold.json -o gold.png
+  shadelab render gold -o gold.png
   shadelab render presets/ --out-dir thumbs/ --size 256
   shadelab render presets/*.json -o "thumbs/{name}_{shading}.png" --shading gouraud
   shadelab render gold.json -o gold.exr --set 'scene.lights[0].diffuse=[4,4,4]'
@@ -55,7 +58,8 @@ file, naming the file and the field), 1 any other failure. docs/cli.md has more.
 
 void add_render_options(CLI::App& c, RenderRequest& r) {
     c.footer(kFooter);
-    c.add_option("inputs", r.inputs, "Preset files, folders of presets (searched for *.json), or - for standard input")
+    c.add_option("INPUT", r.inputs,
+                 "Preset files, folders of presets (searched for *.json), library names (gold), or - for standard input")
         ->required();
     c.add_option("-o,--output", r.output, "The output file, a name template, or - for standard output");
     c.add_option("--out-dir", r.out_dir, "The folder outputs are written into (created if missing)");
@@ -79,7 +83,7 @@ void add_render_options(CLI::App& c, RenderRequest& r) {
     c.add_option("-j,--jobs", r.jobs, "Render this many images at once (default: one per core)")
         ->check(CLI::Range(0u, 1024u));
     c.add_flag("--json", r.json, "Print one JSON object per output on standard output");
-    c.add_flag("-q,--quiet", r.quiet, "No progress on standard error (errors are still printed)");
+    add_verbosity_flags(c, r.quiet, r.verbose);
     c.add_option("--shard", r.shard, "K/N: render only the K-th of N equal slices of the inputs (K from 1)");
     c.add_option("--repeat", r.repeat, "Render each image N times (for timing); the file is written once")
         ->check(CLI::Range(1, 100000));

@@ -11,7 +11,7 @@
 namespace shadelab::cli {
 
 struct RenderRequest {
-    std::vector<std::string> inputs;  // preset files, folders of presets, or "-" (standard input)
+    std::vector<std::string> inputs;  // preset files, folders of presets, library names, or "-" (standard input)
     std::string output;               // -o: a file, a name template, or "-" (standard output)
     std::string out_dir;              // --out-dir: the folder every output goes into
     std::string scene;                // --scene RIG.json: its scene replaces each preset's
@@ -24,6 +24,7 @@ struct RenderRequest {
     unsigned jobs = 0;                // 0: one per core
     bool json = false;
     bool quiet = false;
+    bool verbose = false;
     std::string shard;                // "K/N"
     int repeat = 1;
     bool stats = false;

@@ -196,7 +196,7 @@ RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text) {
                     try {
                         job.output = r.out_dir.empty() ? pattern->expand(values) : pattern->expand_in(values, r.out_dir);
                         job.root = r.out_dir.empty() ? pattern->literal_folder() : std::filesystem::path(r.out_dir);
-                        job.create_root = !r.out_dir.empty();
+                        job.create_root = !r.out_dir.empty() || pattern->has_placeholders();
                     } catch (const TemplateError& e) {
                         throw UsageError(e.what());
                     }

@@ -38,8 +38,9 @@ struct RenderJob {
     std::optional<int> frame;           // --turntable frame
     std::filesystem::path output;       // empty: for the contact sheet only; "-": standard output
     std::string label;                  // its title on the contact sheet
-    // Folders below `root` are created as needed; `root` itself only when
-    // `create_root` (it is --out-dir), otherwise it must exist.
+    // Folders below `root` are created as needed; `root` itself (and its
+    // parents) only when `create_root` (it is --out-dir or a template's
+    // folder), otherwise (a plain -o FILE) it must exist.
     std::filesystem::path root;
     bool create_root = false;
 };

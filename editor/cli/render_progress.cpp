@@ -36,17 +36,21 @@ void RenderReport::draw_bar(const std::string& last) {
 }
 
 void RenderReport::json_line(const std::string& input, const std::string& path, const JobResult& result,
-                             const std::string& extra) {
-    std::string line = "{\"input\": " + json_quote(input) + ", \"path\": " + (path.empty() ? std::string("null") : json_quote(path)) +
-                       ", \"ok\": " + (result.ok ? "true" : "false");
+                             const Extra& extra) {
+    JsonLine line;
+    line.text("input", input).text_or_null("path", path).boolean("ok", result.ok);
     if (result.ok)
-        line += ", \"milliseconds\": " + fixed(result.milliseconds, 3) +
-                ", \"pixels\": " + std::to_string(static_cast<long long>(result.width) * result.height) +
-                ", \"width\": " + std::to_string(result.width) + ", \"height\": " + std::to_string(result.height);
+        line.number("milliseconds", result.milliseconds, 3)
+            .integer("pixels", static_cast<long long>(result.width) * result.height)
+            .integer("width", result.width)
+            .integer("height", result.height);
     else
-        line += ", \"error\": " + json_quote(result.error);
-    line += extra + ", \"warnings\": " + json_string_array(result.warnings) + "}\n";
-    std::fputs(line.c_str(), stdout);
+        line.text("error", result.error);
+    if (extra.preset) line.text("preset", *extra.preset);
+    if (extra.frame) line.integer("frame", *extra.frame);
+    if (extra.contact_sheet) line.boolean("contact_sheet", true);
+    line.texts("warnings", result.warnings);
+    std::fputs(line.str().c_str(), stdout);
     std::fflush(stdout);
 }
 
@@ -56,7 +60,7 @@ void RenderReport::bad_input(const BadInput& bad) {
     if (options_.json) {
         JobResult failed;
         failed.error = bad.message;
-        json_line(bad.source, "", failed, "");
+        json_line(bad.source, "", failed, {});
     }
 }
 
@@ -69,12 +73,19 @@ void RenderReport::job_done(const RenderPlan& plan, std::size_t index, const Job
     if (!result.ok) error_line(result.error);
     for (const std::string& w : result.warnings)
         if (!options_.quiet) error_line("warning: " + w);
-    if (result.ok && options_.stats)
-        std::printf("{\"median_ms\": %.3f, \"triangles\": %zu, \"pixels\": %lld}\n", result.median_render_ms,
-                    result.triangles, result.rendered_pixels);
+    if (result.ok && options_.stats) {
+        JsonLine line;
+        line.text("input", preset.source).text_or_null("path", path);
+        if (job.frame) line.integer("frame", *job.frame);
+        line.number("median_ms", result.median_render_ms, 3)
+            .integer("triangles", static_cast<long long>(result.triangles))
+            .integer("pixels", result.rendered_pixels);
+        std::fputs(line.str().c_str(), stdout);
+    }
     if (options_.json && !job.output.empty()) {
-        std::string extra = ", \"preset\": " + json_quote(preset.preset.name);
-        if (job.frame) extra += ", \"frame\": " + std::to_string(*job.frame);
+        Extra extra;
+        extra.preset = preset.preset.name;
+        extra.frame = job.frame;
         json_line(preset.source, path, result, extra);
     }
     std::fflush(stdout);
@@ -93,7 +104,11 @@ void RenderReport::job_done(const RenderPlan& plan, std::size_t index, const Job
 void RenderReport::sheet_done(const std::string& path, const JobResult& result) {
     std::lock_guard lock(mutex_);
     if (!result.ok) error_line(result.error);
-    if (options_.json) json_line("", path, result, ", \"contact_sheet\": true");
+    if (options_.json) {
+        Extra extra;
+        extra.contact_sheet = true;
+        json_line("", path, result, extra);
+    }
     if (result.ok && !options_.quiet) {
         if (bar_drawn_) std::fputs("\r\033[K", stderr);
         bar_drawn_ = false;

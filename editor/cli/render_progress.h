@@ -10,14 +10,16 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace shadelab::cli {
 
 struct ReportOptions {
     bool json = false;   // one object per output on stdout
-    bool stats = false;  // {"median_ms", "triangles", "pixels"} per image on stdout
-    bool quiet = false;  // no progress (errors still go to stderr)
+    bool stats = false;  // {"input", "path", "median_ms", "triangles", "pixels"} per image on stdout
+    bool quiet = false;  // no progress or warnings (errors still go to stderr)
+    bool verbose = false;  // also say which file each input was read from
     bool bar = false;    // a redrawn bar instead of a line per file
 };
 
@@ -34,7 +36,13 @@ public:
 private:
     void error_line(const std::string& text);
     void draw_bar(const std::string& last);
-    void json_line(const std::string& input, const std::string& path, const JobResult& result, const std::string& extra);
+    // What a --json line says beyond the result itself.
+    struct Extra {
+        std::optional<std::string> preset;
+        std::optional<int> frame;
+        bool contact_sheet = false;
+    };
+    void json_line(const std::string& input, const std::string& path, const JobResult& result, const Extra& extra);
 
     std::mutex mutex_;
     ReportOptions options_;

@@ -39,7 +39,7 @@ PLATFORM_HEADER = re.compile(r"^(GLFW/|GL/|glad/|epoxy/|OpenGL/)")
 # Each library: the pattern of its headers and the one file that may include them.
 DOORS = {
     "OpenImageIO": (re.compile(r"^OpenImageIO/"), {"core/formats/image_io.cpp"}),
-    "nlohmann/json": (re.compile(r"^nlohmann/"), {"core/formats/preset_io.cpp"}),
+    "nlohmann/json": (re.compile(r"^nlohmann/"), {"core/formats/preset_io.cpp", "core/formats/json_text.cpp"}),
     "tinygltf": (re.compile(r"^tiny_gltf\.h$"), {"core/formats/gltf_tinygltf.h"}),
     "tinyobjloader": (re.compile(r"^tiny_obj_loader\.h$"), {"core/formats/mtl_io.cpp"}),
     "libpng": (re.compile(r"^png\.h$"), set()),  # none: OpenImageIO writes PNG

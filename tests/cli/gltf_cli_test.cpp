@@ -115,8 +115,9 @@ TEST(GltfCommands, ExportThenImportGivesThePresetBack) {
     for (const char* name : {"gold.gltf", "gold.glb"}) {
         const CommandResult e = run_shadelab({"export", kGold, "-o", dir.path(name), "--lights"});
         ASSERT_EQ(e.exit_code, 0) << e.err;
-        EXPECT_EQ(e.err, "");
-        EXPECT_NE(e.out.find("wrote " + dir.path(name)), std::string::npos) << e.out;
+        EXPECT_EQ(e.out, "");  // a status line, not a result: it goes to standard error
+        EXPECT_EQ(e.err, "shadelab export: wrote " + dir.path(name) +
+                             ": material \"Gold\" on 9024 triangles, with the lights and the camera\n");
         const CommandResult i = run_shadelab({"import", dir.path(name), "-o", dir.path("back.json")});
         ASSERT_EQ(i.exit_code, 0) << i.err;
         EXPECT_EQ(read_file(dir.path("back.json")), format_preset(load_preset(kGold)));
@@ -198,7 +199,7 @@ TEST(GltfCommands, APresetCanPreviewAGltfMeshRelativeToItsFolder) {
         "render": {"width": 32, "height": 32}}})");
     const CommandResult r = run_shadelab({"render", preset, "-o", dir.path("p.png"), "--stats"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.out.find("\"triangles\": " + std::to_string(2 * 48 * 96)), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"triangles\":" + std::to_string(2 * 48 * 96) + ","), std::string::npos) << r.out;
 
     const std::string missing = dir.write("q.json", R"({"shadelab": 1, "scene": {"mesh": {"shape": "file", "path": "chair.glb"}}})");
     const CommandResult m = run_shadelab({"render", missing, "-o", dir.path("q.png")});

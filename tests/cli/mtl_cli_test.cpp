@@ -16,10 +16,12 @@ TEST(ImportCommand, MtlMakesOnePresetPerNewmtlInTheFolder) {
     TempDir dir;
     const CommandResult r = run_shadelab({"import", kHandWritten, "-o", dir.path("out")});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.out, "imported \"Gold\" -> " + dir.path("out/Gold.json") + "\n" +
-                         "imported \"matte red\" -> " + dir.path("out/matte red.json") + "\n" +
-                         "imported \"too/bright\" -> " + dir.path("out/too-bright.json") + "\n" +
-                         "imported \"Glass\" -> " + dir.path("out/Glass.json") + "\n");
+    EXPECT_EQ(r.out, "");
+    for (const std::string& line : {"imported \"Gold\" -> " + dir.path("out/Gold.json") + "\n",
+                                   "imported \"matte red\" -> " + dir.path("out/matte red.json") + "\n",
+                                   "imported \"too/bright\" -> " + dir.path("out/too-bright.json") + "\n",
+                                   "imported \"Glass\" -> " + dir.path("out/Glass.json") + "\n"})
+        EXPECT_NE(r.err.find("shadelab import: " + line), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("warning: " + kHandWritten + ": too/bright: Kd[0] 1.5 is outside [0,1]; using 1"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("note: \"too/bright\" is saved as the file name \"too-bright.json\""), std::string::npos) << r.err;
     const Preset gold = load_preset(dir.path("out/Gold.json"));

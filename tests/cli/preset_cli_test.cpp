@@ -47,7 +47,8 @@ TEST_F(PresetCli, SaveShowRenameDuplicateDelete) {
     const auto file = dir.write("in.json", R"({"shadelab": 1, "material": {"shininess": 12}})");
     CommandResult r = run_shadelab({"preset", "save", file, "--name", "gold"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.out, "saved \"gold\" to " + user_file("gold.json") + "\n");
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err, "shadelab preset: saved \"gold\" to " + user_file("gold.json") + "\n");
     r = run_shadelab({"preset", "list"});
     EXPECT_EQ(columns(line_starting(r.out, "gold ")),
               (std::vector<std::string>{"gold", "user", "material", "gold", "(shadows", "the", "shipped", "preset)"}));
@@ -99,10 +100,11 @@ TEST_F(PresetCli, ValidatePrintsOneLinePerBadFileAndExitsTwo) {
     r = run_shadelab({"preset", "validate", good, bad, newer, dir.path("missing.json")});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, good + ": ok\n");
-    EXPECT_EQ(r.err, bad + ": material.kd[1]: expected a number in [0,1], got \"x\"\n" +
-                         newer + ": shadelab: format version 2 is newer than this Shadelab reads (1); update Shadelab to open it\n" +
-                         dir.path("missing.json") + ": cannot open the file (missing or unreadable)\n" +
-                         "3 of 4 files are not valid presets\n");
+    const std::string p = "shadelab preset: ";
+    EXPECT_EQ(r.err, p + bad + ": material.kd[1]: expected a number in [0,1], got \"x\"\n" +
+                         p + newer + ": shadelab: format version 2 is newer than this Shadelab reads (1); update Shadelab to open it\n" +
+                         p + dir.path("missing.json") + ": cannot open the file (missing or unreadable)\n" +
+                         p + "3 of 4 files are not valid presets\n");
 }
 
 TEST_F(PresetCli, ValidatePrintsALinePerProblemNotOnlyTheFirst) {
@@ -113,13 +115,14 @@ TEST_F(PresetCli, ValidatePrintsALinePerProblemNotOnlyTheFirst) {
     const CommandResult r = run_shadelab({"preset", "validate", bad});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err, bad + ": material.ka[0]: expected a number in [0,1], got 2\n" +
-                         bad + ": material.shininess: expected a number in (0, 1000000], got -1\n" +
-                         bad + ": scene.lights[0].type: expected one of \"point\", \"directional\", got \"spot\"\n" +
-                         bad + ": scene.lights[1].diffuse[2]: expected a number >= 0, got -1\n" +
-                         bad + ": scene.render.width: expected an integer in [1, 8192], got 0\n" +
-                         bad + ": scene.render.shading: expected one of \"flat\", \"gouraud\", \"phong\", got \"toon\"\n" +
-                         "1 of 1 files are not valid presets\n");
+    const std::string p = "shadelab preset: " + bad;
+    EXPECT_EQ(r.err, p + ": material.ka[0]: expected a number in [0,1], got 2\n" +
+                         p + ": material.shininess: expected a number in (0, 1000000], got -1\n" +
+                         p + ": scene.lights[0].type: expected one of \"point\", \"directional\", got \"spot\"\n" +
+                         p + ": scene.lights[1].diffuse[2]: expected a number >= 0, got -1\n" +
+                         p + ": scene.render.width: expected an integer in [1, 8192], got 0\n" +
+                         p + ": scene.render.shading: expected one of \"flat\", \"gouraud\", \"phong\", got \"toon\"\n" +
+                         "shadelab preset: 1 of 1 files are not valid presets\n");
 }
 
 TEST_F(PresetCli, UnknownFieldsSurviveSaveAndShow) {
@@ -127,7 +130,8 @@ TEST_F(PresetCli, UnknownFieldsSurviveSaveAndShow) {
     CommandResult r = run_shadelab({"preset", "save", file, "--name", "u"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err, "shadelab preset: warning: " + file + ": x-tool: unknown field, kept as it is\n" +
-                         "shadelab preset: warning: " + file + ": material.sheen: unknown field, kept as it is\n");
+                         "shadelab preset: warning: " + file + ": material.sheen: unknown field, kept as it is\n" +
+                         "shadelab preset: saved \"u\" to " + user_file("u.json") + "\n");
     const std::string saved = read_file(user_file("u.json"));
     EXPECT_NE(saved.find("    \"sheen\": [1, 2]\n"), std::string::npos) << saved;
     EXPECT_NE(saved.find("  \"x-tool\": {\n    \"v\": 1\n  }\n"), std::string::npos) << saved;
@@ -150,7 +154,8 @@ TEST_F(PresetCli, UsageErrorsExitTwo) {
     EXPECT_EQ(run_shadelab({"preset", "validate"}).exit_code, 2);
     const CommandResult r = run_shadelab({"preset", "show", "no-such-preset"});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("no preset named \"no-such-preset\""), std::string::npos) << r.err;
+    EXPECT_EQ(r.err, "shadelab preset: no-such-preset: no such file, and no library preset by that name "
+                     "(shadelab preset list shows the presets)\n");
 }
 
 }  // namespace

@@ -328,7 +328,11 @@ TEST(RenderBatch, StatsAloneAndDevNull) {
     const std::string a = dir.write("a.json", R"({"shadelab": 1, "scene": {"render": {"width": 8, "height": 8}}})");
     CommandResult r = run_shadelab({"render", a, "--repeat", "3", "--stats"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.out.find("\"triangles\": 9024, \"pixels\": 64}"), std::string::npos) << r.out;
+    const nlohmann::json stats = nlohmann::json::parse(r.out);
+    EXPECT_EQ(stats["input"], a);
+    EXPECT_EQ(stats["path"], nullptr);
+    EXPECT_EQ(stats["triangles"], 9024);
+    EXPECT_EQ(stats["pixels"], 64);
     // /dev/null is written into, never replaced by a rename.
     r = run_shadelab({"render", a, "-o", "/dev/null", "--stats"});
     ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -7,6 +7,9 @@
 #include "core/render/renderer.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
 
 #include <cstdint>
 #include <fstream>
@@ -60,8 +63,14 @@ TEST(RenderCommand, OverridesAndStats) {
                                           "--shading", "gouraud", "--specular-model", "blinn-phong", "--viewer",
                                           "infinite", "--overflow", "normalize", "--repeat", "3", "--stats"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.out.find("\"median_ms\": "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("\"triangles\": 9024, \"pixels\": 2048}"), std::string::npos) << r.out;  // 2*96*47
+    // One JSON line naming the input and the output (2*96*47 triangles, 64*32 pixels).
+    ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    const nlohmann::json stats = nlohmann::json::parse(r.out);
+    EXPECT_EQ(stats["input"], preset);
+    EXPECT_EQ(stats["path"], dir.path("p.png"));
+    EXPECT_GE(stats["median_ms"].get<double>(), 0.0);
+    EXPECT_EQ(stats["triangles"], 9024);
+    EXPECT_EQ(stats["pixels"], 2048);
     EXPECT_EQ(read_image(dir.path("p.png")).width, 64);
 }
 

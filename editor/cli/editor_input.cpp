@@ -1,0 +1,44 @@
+#include "editor/cli/editor_input.h"
+
+#include "core/formats/file_kind.h"
+#include "editor/cli/conventions.h"
+#include "editor/cli/parse_errors.h"
+
+#include <filesystem>
+
+namespace shadelab::cli {
+
+EditorInput editor_input(const std::string& input, const PresetLibrary& library,
+                         const std::vector<std::string>& subcommands) {
+    EditorInput result;
+    const ResolvedInput resolved = resolve_input(input, library);
+    result.how = resolved.how;
+    std::error_code ec;
+    if (!resolved.library && !std::filesystem::is_regular_file(input, ec)) {
+        if (std::filesystem::exists(input, ec)) {
+            result.error = input + ": is a folder; the editor opens one preset file";
+            return result;
+        }
+        std::string names;
+        for (const std::string& name : subcommands) names += (names.empty() ? "" : ", ") + name;
+        const std::string guess = nearest(input, subcommands);
+        result.error = "'" + input + "' is not a subcommand, a file or a library preset; " +
+                       (guess.empty() ? "the subcommands are " + names : "did you mean '" + guess + "'?");
+        return result;
+    }
+    const std::string ext = lower_extension(resolved.path);
+    if (ext == ".gltf" || ext == ".glb") {
+        // The editor's document is a preset: the glTF material becomes one first.
+        result.error = input + ": the editor opens presets; make one from the glTF first: shadelab import " + input +
+                       " -o " + std::filesystem::path(input).stem().string() + ".json";
+        return result;
+    }
+    if (ext != ".json") {
+        result.error = input + ": the editor opens a preset (.json) or a library name";
+        return result;
+    }
+    result.preset = resolved.path;
+    return result;
+}
+
+}  // namespace shadelab::cli
