@@ -99,9 +99,9 @@ void add_export_command(CLI::App& app, int& exit_code) {
         "the exact preset is kept in the material's extras (docs/gltf.md).\n"
         "\nExamples:\n"
         "  shadelab export gold -o gold.glb              # a library preset\n"
-        "  shadelab export gold.json -o gold.gltf --mesh torus --lights\n"
-        "  shadelab export gold.json -o gold.glb --mesh chair.glb\n"
-        "  shadelab export gold.json -o gold-material.gltf --no-mesh\n");
+        "  shadelab export gold -o gold.gltf --mesh torus --lights\n"
+        "  shadelab export gold -o gold.glb --mesh chair.glb\n"
+        "  shadelab export gold -o gold-material.gltf --no-mesh\n");
     command->add_option("INPUT", options->preset, "A preset file (JSON), or a library name")->required();
     command->add_option("-o,--output", options->output, "The asset to write: OUT.gltf (JSON, buffer embedded) or OUT.glb")
         ->required();

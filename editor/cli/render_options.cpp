@@ -41,14 +41,14 @@ Examples:
   shadelab render gold -o gold.png
   shadelab render presets/ --out-dir thumbs/ --size 256
   shadelab render presets/*.json -o "thumbs/{name}_{shading}.png" --shading gouraud
-  shadelab render gold.json -o gold.exr --set 'scene.lights[0].diffuse=[4,4,4]'
-  shadelab render gold.json -o - --set material.shininess=100 > gold.png
+  shadelab render gold -o gold.exr --set 'scene.lights[0].diffuse=[4,4,4]'
+  shadelab render gold -o - --set material.shininess=100 > gold.png
   cat gold.json | shadelab render - -o gold.tif --bits 16
   shadelab render presets/*.json --contact-sheet sheet.png --columns 6 --size 128
-  shadelab render gold.json -o compare.png --compare shading=flat,gouraud,phong
-  shadelab render gold.json -o "spin/{name}_{frame}.png" --turntable 36
+  shadelab render gold -o compare.png --compare shading=flat,gouraud,phong
+  shadelab render gold -o "spin/{name}_{frame}.png" --turntable 36
   shadelab render presets/*.json --out-dir thumbs --shard 2/8 --json
-  shadelab render gold.json -o /dev/null --repeat 50 --stats
+  shadelab render gold -o /dev/null --repeat 50 --stats
 
 Exit codes: 0 every output written, 2 bad usage or bad input (one line per bad
 file, naming the file and the field), 1 any other failure. docs/cli.md has more.

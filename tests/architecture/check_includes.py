@@ -12,7 +12,8 @@ sources and fails, naming the file and line, where one breaks a rule.
   5. Each third-party library has one door: OpenImageIO, nlohmann/json,
      tinygltf, tinyobjloader and libpng are each included by one file, a .cpp
      (tinygltf: one private header that only the gltf_*.cpp files of
-     core/formats include), and by no other header.
+     core/formats include; nlohmann/json: preset_io.cpp and json_text.cpp,
+     both in core/formats), and by no other header.
 
 Tests, benchmarks and fuzz targets are outside the house: a test parses JSON
 with nlohmann/json to check our output independently, the llvmpipe reference
