@@ -1,4 +1,5 @@
-// Private to the preset format's files (preset_io*.cpp, preset_overrides.cpp):
+// Private to the preset format's files (preset_io*.cpp, preset_overrides.cpp) and the
+// CLI's JSON lines (json_text.cpp):
 // the one header that includes nlohmann/json, and what those files share.
 // No public header includes it; they speak Preset and PresetError.
 #pragma once

@@ -12,7 +12,8 @@ sources and fails, naming the file and line, where one breaks a rule.
   5. Each third-party library has one door: OpenImageIO, nlohmann/json,
      tinygltf, tinyobjloader and libpng are each included by one file, a .cpp
      (tinygltf: one private header that only the gltf_*.cpp files of
-     core/formats include), and by no other header.
+     core/formats include; nlohmann/json: preset_io.cpp and json_text.cpp,
+     both in core/formats), and by no other header.
 
 Tests, benchmarks and fuzz targets are outside the house: a test parses JSON
 with nlohmann/json to check our output independently, the llvmpipe reference
@@ -49,7 +50,7 @@ DOORS = {
 # and preset code can be split by concern; these, and only these, may open them.
 PRIVATE_HEADERS = {
     "core/formats/gltf_tinygltf.h": re.compile(r"^core/formats/gltf_[a-z_]+\.cpp$"),
-    "core/formats/preset_io_json.h": re.compile(r"^core/formats/preset_(io|io_read|io_write|overrides)\.cpp$"),
+    "core/formats/preset_io_json.h": re.compile(r"^core/formats/(preset_io|preset_io_read|preset_io_write|preset_overrides|json_text)\.cpp$"),
 }
 
 # Where the tree breaks a rule today. Each entry is (file, included header,
