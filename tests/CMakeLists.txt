@@ -66,3 +66,10 @@ add_test(NAME ArchitectureIncludes
 
 # The installation: install, relocate, man pages, completion, package (docs/install.md).
 add_subdirectory(install)
+
+# Every shell example of README.md and docs/*.md, run against an installed
+# prefix in a scratch folder (tests/docs/run_examples.py says what counts).
+add_test(NAME DocExamples
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_examples.py
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/doc-examples)
+set_tests_properties(DocExamples PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE)

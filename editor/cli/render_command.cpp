@@ -71,6 +71,11 @@ int run_render(RenderRequest r) {
         detail(verbosity, "render", resolved.how);
         input = resolved.path;
     }
+    if (!r.scene.empty()) {  // --scene takes a file or a library name too
+        const ResolvedInput resolved = resolve_input(r.scene, library);
+        detail(verbosity, "render", resolved.how);
+        r.scene = resolved.path;
+    }
     std::string stdin_text;
     if (std::find(r.inputs.begin(), r.inputs.end(), "-") != r.inputs.end())
         stdin_text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());

@@ -63,7 +63,7 @@ void add_render_options(CLI::App& c, RenderRequest& r) {
         ->required();
     c.add_option("-o,--output", r.output, "The output file, a name template, or - for standard output");
     c.add_option("--out-dir", r.out_dir, "The folder outputs are written into (created if missing)");
-    c.add_option("--scene", r.scene, "Render with the scene (lights, camera, mesh, settings) of this preset");
+    c.add_option("--scene", r.scene, "Render with the scene (lights, camera, mesh, settings) of this preset (a file or a library name)");
     c.add_option("--mesh", r.mesh, "The mesh: " + enum_list<MeshShape>())->check(CLI::IsMember(enum_names<MeshShape>()));
     c.add_option("--size", r.size, "Image width and height in pixels")->check(CLI::Range(1, kMaxImageSide));
     c.add_option("--width", r.width, "Image width in pixels")->check(CLI::Range(1, kMaxImageSide));
