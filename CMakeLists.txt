@@ -12,6 +12,7 @@ endif()
 option(SHADELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHADELAB_TSAN "Build with ThreadSanitizer" OFF)
 option(SHADELAB_GUI "Build the ImGui editor (needs GLFW, OpenGL and Dear ImGui)" ON)
+option(SHADELAB_PYTHON "Build the Python module shadelab (python/; skipped when pybind11 or numpy is missing)" ON)
 option(SHADELAB_FUZZ "Build only core and the libFuzzer targets (needs clang)" OFF)
 # bench/ (make bench) builds with the optimised, uninstrumented release build only.
 if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT SHADELAB_SANITIZE AND NOT SHADELAB_TSAN)
@@ -65,6 +66,9 @@ if(SHADELAB_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(editor)
+if(SHADELAB_PYTHON)
+  add_subdirectory(python)
+endif()
 # bench/ needs Google Benchmark and OSMesa (make bench installs them); without
 # them the rest still builds.
 if(SHADELAB_BENCH)

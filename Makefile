@@ -10,10 +10,10 @@ JOBS ?= $(shell nproc)
 PACKAGES := build-essential cmake ninja-build pkg-config \
   libglm-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev \
   libtinygltf-dev libtinyobjloader-dev libimgui-dev libglfw3-dev libgl-dev fonts-dejavu-core \
-  help2man
+  help2man pybind11-dev python3-dev python3-numpy
 # The tests: GoogleTest, Xvfb and its drivers, clang for libFuzzer, man for the man
 # pages, dpkg-shlibdeps (dpkg-dev) for the package test.
-TEST_PACKAGES := libgtest-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev
+TEST_PACKAGES := libgtest-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev python3-pytest python3-distributed
 # bench/: Google Benchmark and OSMesa (the llvmpipe reference).
 BENCH_PACKAGES := libbenchmark-dev libosmesa6-dev
 # make deb: dpkg-shlibdeps (dpkg-dev) computes Depends; lintian checks the package.
@@ -137,6 +137,7 @@ bench: bench-deps build/release/build.ninja
 	./build/release/bench/shadelab_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
 	  --summary=build/release/bench/summary.md $(BENCH_ARGS)
 	./build/release/bench/shadelab_peak_memory 2048
+	cmake --build --preset release -j $(JOBS) --target shadelab_python && /usr/bin/python3 bench/python_overhead.py build/release
 
 debug: deps build/debug/build.ninja
 	cmake --build --preset debug -j $(JOBS)

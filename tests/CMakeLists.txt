@@ -66,3 +66,29 @@ add_test(NAME ArchitectureIncludes
 
 # The installation: install, relocate, man pages, completion, package (docs/install.md).
 add_subdirectory(install)
+
+# The Python package (tests/python, pytest): one test per file, with this build
+# tree's package and the interpreter it was built for. Not registered without
+# pytest; a file whose imports are missing (numpy, distributed) skips.
+if(TARGET _shadelab)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _shadelab_no_pytest
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(_shadelab_no_pytest)
+    message(STATUS "pytest not found for ${Python3_EXECUTABLE}: tests/python are not registered")
+  else()
+    file(GLOB SHADELAB_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test_file IN LISTS SHADELAB_PYTHON_TESTS)
+      get_filename_component(test_name ${test_file} NAME_WE)
+      add_test(NAME Python.${test_name}
+               COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                       --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${test_name} ${test_file})
+      set_tests_properties(Python.${test_name} PROPERTIES
+        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SHADELAB_BUILD_DIR=${PROJECT_BINARY_DIR};SHADELAB_EXE=$<TARGET_FILE:shadelab>;SHADELAB_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+        TIMEOUT 600)
+    endforeach()
+    # The Dask sweep starts two worker processes of its own.
+    if(TEST Python.test_sweep_dask)
+      set_tests_properties(Python.test_sweep_dask PROPERTIES PROCESSORS 2)
+    endif()
+  endif()
+endif()
