@@ -29,6 +29,7 @@ SOURCE = os.path.abspath(os.path.join(os.path.dirname(__file__), ".."))
 os.environ.setdefault("SHADELAB_PRESETS_DIR", os.path.join(SOURCE, "presets"))
 
 import shadelab  # noqa: E402
+from shadelab import _shadelab  # noqa: E402  (its benchmark helper)
 
 SIZE, CALLS, ROUNDS = 512, 20, 7
 
@@ -113,7 +114,7 @@ def main():
     shadelab.render(preset, SIZE, SIZE)  # the pool and the page cache warm
     python, cpp = [], []
     for _ in range(ROUNDS):  # interleaved, so that drift in the machine's load hits both alike
-        cpp.append(shadelab._cpp_render_seconds(preset, SIZE, SIZE, CALLS))
+        cpp.append(_shadelab._cpp_render_seconds(preset, SIZE, SIZE, CALLS))
         python.append(python_seconds(preset))
     t_cpp, t_py = statistics.median(cpp), statistics.median(python)
     overhead = t_py - t_cpp
