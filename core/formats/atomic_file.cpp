@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <vector>
@@ -52,6 +53,42 @@ void fsync_folder(const fs::path& folder, const fs::path& target) {
     // Some file systems cannot fsync a directory (EINVAL); the rename has happened anyway.
     if (::fsync(dir.get()) != 0 && errno != EINVAL)
         throw AtomicFileError(target, "cannot sync the folder: " + errno_text(errno));
+}
+
+// A name beside `path` no other process or call uses: ".<name>.bak-<pid>-<n>".
+fs::path unique_beside(const fs::path& path) {
+    static std::atomic<unsigned> counter{0};
+    std::string name(1, '.');  // (not "." + name: g++ 12 warns falsely, -Wrestrict)
+    name.append(path.filename().string()).append(".bak-").append(std::to_string(::getpid()));
+    name.append("-").append(std::to_string(counter++));
+    return folder_of(path) / name;
+}
+
+// Replaces "<target>.bak" with the target as it is now, atomically: the old
+// version is hard-linked (or, without hard links, copied) to a name of its own,
+// then renamed over the backup. So the backup is always one whole version,
+// never missing and never half-copied, even while another process saves the
+// same file (docs/reliability.md).
+void keep_backup(const fs::path& target) {
+    const fs::path backup = backup_path(target);
+    const fs::path staged = unique_beside(target);
+    if (::link(target.c_str(), staged.c_str()) != 0) {
+        const int error = errno;
+        if (error == ENOENT) return;  // nothing to keep: the target is new
+        std::error_code ec;
+        // File systems without hard links: a copy, still renamed into place whole.
+        fs::copy_file(target, staged, fs::copy_options::overwrite_existing, ec);
+        if (ec) {
+            fs::remove(staged, ec);
+            throw AtomicFileError(target, "cannot keep the backup " + backup.string() + ": " + errno_text(error));
+        }
+    }
+    const int renamed = ::rename(staged.c_str(), backup.c_str());
+    const int error = errno;
+    // rename() of two links to one file does nothing and succeeds (POSIX): the
+    // backup already is this version, and the staged name is ours to remove.
+    ::unlink(staged.c_str());
+    if (renamed != 0) throw AtomicFileError(target, "cannot keep the backup " + backup.string() + ": " + errno_text(error));
 }
 
 }  // namespace
@@ -109,19 +146,7 @@ void AtomicFile::commit() {
         if (fd.get() < 0) throw AtomicFileError(target_, "cannot reopen the temporary file: " + errno_text(errno));
         if (::fsync(fd.get()) != 0) throw AtomicFileError(target_, "cannot sync the file to disk: " + errno_text(errno));
     }
-    if (options_.keep_backup) {
-        std::error_code ec;
-        if (fs::is_regular_file(target_, ec)) {
-            const fs::path backup = backup_path(target_);
-            fs::remove(backup, ec);
-            // A hard link keeps the old version without ever removing the target;
-            // file systems without hard links get a copy.
-            if (::link(target_.c_str(), backup.c_str()) != 0) {
-                fs::copy_file(target_, backup, fs::copy_options::overwrite_existing, ec);
-                if (ec) throw AtomicFileError(target_, "cannot keep the backup " + backup.string() + ": " + ec.message());
-            }
-        }
-    }
+    if (options_.keep_backup) keep_backup(target_);
     if (::rename(temp_.c_str(), target_.c_str()) != 0)
         throw AtomicFileError(target_, "cannot replace the file: " + errno_text(errno));
     committed_ = true;

@@ -26,8 +26,10 @@ private:
 };
 
 struct AtomicWriteOptions {
-    // Keep the file being replaced as "<path>.bak" (hard-linked, so the
-    // target never disappears, not even for an instant).
+    // Keep the file being replaced as "<path>.bak": hard-linked to a name of
+    // its own, then renamed over the backup, so that the target never
+    // disappears and the backup is always one whole earlier version, even
+    // while another process saves the same file.
     bool keep_backup = false;
 };
 

@@ -9,10 +9,11 @@
 // read out of bounds.
 #include "core/formats/gltf_io.h"
 
+#include "core/formats/bounded_read.h"
 #include "core/formats/gltf_tinygltf.h"
+#include "core/formats/json_depth.h"
 
 #include <cstdint>
-#include <fstream>
 #include <system_error>
 
 namespace shadelab::gltf_detail {
@@ -45,19 +46,11 @@ bool looks_like_glb(std::string_view bytes) { return bytes.size() >= 4 && read_u
 // ---------------------------------------------------------------- files
 
 std::string read_whole_file(const fs::path& path, const std::string& source) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw GltfError(source, "is a directory, not a glTF file");
-    const std::uintmax_t size = fs::file_size(path, ec);
-    if (ec) throw GltfError(source, "cannot open the file (missing or unreadable)");
-    if (size > kMaxGltfFileBytes)
-        throw GltfError(source, "is " + std::to_string(size) + " bytes, more than the " +
-                                    std::to_string(kMaxGltfFileBytes) + " this reads");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw GltfError(source, "cannot open the file (missing or unreadable)");
-    std::string bytes(static_cast<std::size_t>(size), '\0');
-    in.read(bytes.data(), static_cast<std::streamsize>(size));
-    if (static_cast<std::uintmax_t>(in.gcount()) != size) throw GltfError(source, "read error");
-    return bytes;
+    try {
+        return read_bounded(path, kGltfRead, source);
+    } catch (const BoundedReadError& e) {
+        throw GltfError(e.source(), e.reason());
+    }
 }
 
 // ---------------------------------------------------------------- the .glb container
@@ -125,25 +118,11 @@ namespace {
 // ---------------------------------------------------------------- loading
 
 // tinygltf turns JSON into its Value recursively: refuse absurd nesting first.
-constexpr int kMaxJsonDepth = 128;
+constexpr int kMaxGltfJsonDepth = 128;
 
 void check_json_depth(std::string_view json, const std::string& source) {
-    int depth = 0;
-    bool in_string = false;
-    for (std::size_t i = 0; i < json.size(); ++i) {
-        const char c = json[i];
-        if (in_string) {
-            if (c == '\\') ++i;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > kMaxJsonDepth)
-                throw GltfError(source, "the JSON is nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
+    if (json_too_deep(json, kMaxGltfJsonDepth))
+        throw GltfError(source, "the JSON is nested deeper than " + std::to_string(kMaxGltfJsonDepth) + " levels");
 }
 
 // tinygltf's messages end in newlines and may hold several lines: one line, "; "-separated.

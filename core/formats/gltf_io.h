@@ -7,6 +7,8 @@
 #include "core/model/mesh.h"
 #include "core/formats/preset_io.h"
 
+#include "core/formats/bounded_read.h"
+
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -75,7 +77,7 @@ Mesh parse_gltf_mesh(std::string_view bytes, const std::string& source, const st
                      std::vector<std::string>* warnings = nullptr);
 
 // The largest file and the most vertices or indices this reads; beyond, the file is refused.
-inline constexpr std::uintmax_t kMaxGltfFileBytes = std::uintmax_t{1} << 30;
+inline constexpr std::uintmax_t kMaxGltfFileBytes = kMaxGltfBytes;
 inline constexpr std::size_t kMaxGltfElements = std::size_t{1} << 26;
 
 }  // namespace shadelab

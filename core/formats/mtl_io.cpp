@@ -1,6 +1,8 @@
 // Wavefront MTL read with tinyobjloader (the only file that includes it) and written by hand.
 #include "core/formats/mtl_io.h"
 
+#include "core/formats/bounded_read.h"
+
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 namespace shadelab {
@@ -52,7 +53,43 @@ Color read_color(const double (&rgb)[3], const char* key, const std::string& whe
     return c;
 }
 
+// The display names a file keeps in "# name: ..." comments, by the newmtl
+// name that follows each (format_mtl writes them where the two differ).
+std::map<std::string, std::string> display_names(std::string_view text) {
+    constexpr std::string_view kNameComment = "# name: ", kNewmtl = "newmtl ";
+    std::map<std::string, std::string> names;
+    std::string pending;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find('\n', start);
+        if (end == std::string_view::npos) end = text.size();
+        std::string_view line = text.substr(start, end - start);
+        start = end + 1;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        if (line.starts_with(kNameComment)) {
+            pending = std::string(line.substr(kNameComment.size()));
+        } else if (line.starts_with(kNewmtl)) {
+            const std::string name(line.substr(kNewmtl.size()));
+            if (!pending.empty() && mtl_name(pending) == name) names[name] = pending;
+            pending.clear();
+        } else if (!line.starts_with("#")) {
+            pending.clear();
+        }
+    }
+    return names;
+}
+
 }  // namespace
+
+std::string mtl_name(const std::string& name) {
+    if (name.empty()) return "material";
+    std::string out = name;
+    // Readers split a newmtl line on blanks (tinyobjloader keeps the rest of
+    // the line, others the first word): one word that both read the same.
+    for (char& c : out)
+        if (static_cast<unsigned char>(c) <= 0x20 || c == 0x7f) c = '_';
+    return out;
+}
 
 std::vector<Preset> parse_mtl(std::string_view text, const std::string& source, std::vector<std::string>* warnings) {
     std::istringstream in{std::string(text)};
@@ -66,12 +103,14 @@ std::vector<Preset> parse_mtl(std::string_view text, const std::string& source, 
     std::erase_if(materials, [](const tinyobj::material_t& m) { return m.name.empty(); });
     if (materials.empty()) throw MtlError(source + ": no material (no \"newmtl NAME\" line) in the file");
 
+    const std::map<std::string, std::string> shown_names = display_names(text);
     std::vector<std::string> notes;
     std::vector<Preset> presets;
     for (const tinyobj::material_t& m : materials) {
         const std::string where = source + ": " + m.name + ": ";
         Preset preset;
-        preset.name = m.name;
+        const auto display = shown_names.find(m.name);
+        preset.name = display == shown_names.end() ? m.name : display->second;
         preset.description = "Imported from " + std::filesystem::path(source).filename().string() + " (newmtl " + m.name + ").";
         Material material;
         material.ka = read_color(m.ambient, "Ka", where, notes);
@@ -105,13 +144,13 @@ std::vector<Preset> parse_mtl(std::string_view text, const std::string& source, 
 }
 
 std::vector<Preset> load_mtl(const std::filesystem::path& path, std::vector<std::string>* warnings) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw MtlError(path.string() + ": is a directory, not an MTL file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw MtlError(path.string() + ": cannot open the file (missing or unreadable)");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_mtl(text.str(), path.string(), warnings);
+    std::string text;
+    try {
+        text = read_bounded(path, kMtlRead);
+    } catch (const BoundedReadError& e) {
+        throw MtlError(e.what());
+    }
+    return parse_mtl(text, path.string(), warnings);
 }
 
 std::string format_mtl(const std::string& name, const Material& material, const std::string& comment) {
@@ -119,11 +158,16 @@ std::string format_mtl(const std::string& name, const Material& material, const 
     std::string out = "# Wavefront MTL written by Shadelab " SHADELAB_VERSION "\n";
     std::istringstream lines(comment);
     for (std::string line; std::getline(lines, line);) out += "# " + line + "\n";
-    // A newmtl name is the rest of its line: keep it on one line.
-    std::string one_line = name.empty() ? "material" : name;
-    for (char& c : one_line)
-        if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-    out += "newmtl " + one_line + "\n";
+    const std::string word = mtl_name(name);
+    // The name as shown, where the newmtl word differs: parse_mtl restores it.
+    // A name of several lines is kept as one comment line.
+    if (!name.empty() && word != name) {
+        std::string shown = name;
+        for (char& c : shown)
+            if (c == '\n' || c == '\r') c = ' ';
+        if (mtl_name(shown) == word) out += "# name: " + shown + "\n";
+    }
+    out += "newmtl " + word + "\n";
     out += "Ka " + rgb(material.ka) + "\n";
     out += "Kd " + rgb(material.kd) + "\n";
     out += "Ks " + rgb(material.ks) + "\n";

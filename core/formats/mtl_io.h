@@ -29,8 +29,14 @@ std::vector<Preset> parse_mtl(std::string_view text, const std::string& source,
                               std::vector<std::string>* warnings = nullptr);
 std::vector<Preset> load_mtl(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
 
-// The MTL text of one material: a comment naming the preset, then newmtl
-// `name`, Ka, Kd, Ks, Ns and illum, numbers in the shortest form that reads
+// The newmtl word of a preset name: blanks and control characters, on which
+// MTL readers split a line, become '_' ("Black rubber" -> "Black_rubber"); an
+// empty name is "material".
+std::string mtl_name(const std::string& name);
+
+// The MTL text of one material: a comment naming the preset, then, where
+// mtl_name(name) differs from `name`, "# name: NAME" (restored by parse_mtl),
+// then newmtl mtl_name(name), Ka, Kd, Ks, Ns and illum, numbers in the shortest form that reads
 // back as the same double.
 std::string format_mtl(const std::string& name, const Material& material, const std::string& comment = "");
 

@@ -151,8 +151,9 @@ Light read_light(Reader& r, const Json& j, const std::string& path, const std::s
         const std::string apath = path + ".attenuation";
         r.expect_object(a, apath, pointer + "/attenuation", {"c1", "c2", "c3"});
         Attenuation& att = light.attenuation;
-        for (auto [key, out] : {std::pair<const char*, double*>{"c1", &att.c1}, {"c2", &att.c2}, {"c3", &att.c3}})
-            r.optional_field(a, key, [&](const Json& v) {
+        // (pairs, not structured bindings: clang 14, the fuzz build's, cannot capture those)
+        for (const auto& entry : {std::pair<const char*, double*>{"c1", &att.c1}, {"c2", &att.c2}, {"c3", &att.c3}})
+            r.optional_field(a, entry.first, [&, key = entry.first, out = entry.second](const Json& v) {
                 *out = r.number(v, apath + "." + key, field("scene.lights[].attenuation." + std::string(key)));
             });
     });
@@ -181,7 +182,9 @@ MeshSpec read_mesh(Reader& r, const Json& m, MeshSpec mesh) {
     });
     // The fewest subdivisions that still make the shape; shapes of a fixed
     // layout (cube, t-junction, quad-pair) ignore them.
-    for (auto [key, out] : {std::pair<const char*, int*>{"stacks", &mesh.stacks}, {"slices", &mesh.slices}}) {
+    for (const auto& entry : {std::pair<const char*, int*>{"stacks", &mesh.stacks}, {"slices", &mesh.slices}}) {
+        const char* key = entry.first;
+        int* out = entry.second;
         const Field& f = field("scene.mesh." + std::string(key));
         r.optional_field(m, key, [&](const Json& v) {
             *out = r.integer(v, "scene.mesh." + std::string(key), f, field_min_for(f, mesh.shape));

@@ -2,6 +2,7 @@
 // application to a preset's JSON document before the loader reads it.
 #include "core/formats/preset_overrides.h"
 
+#include "core/formats/json_depth.h"
 #include "core/formats/preset_io_json.h"
 #include "core/model/fields.h"
 
@@ -189,8 +190,12 @@ PresetOverride make_override(std::string_view path, std::string_view value, cons
     o.path = expand_field_alias(path);
     o.steps = parse_field_path(o.path, origin);
     o.path = field_path_text(o.steps);
-    const std::string shown_text = origin + " " + std::string(path) + "=" + std::string(value);
+    // A message quotes at most 80 characters of the value (docs/reliability.md).
+    const std::string quoted_value = value.size() > 80 ? std::string(value.substr(0, 77)) + "..." : std::string(value);
+    const std::string shown_text = origin + " " + std::string(path) + "=" + quoted_value;
     if (value.empty()) throw PresetError(shown_text, "", "no value after '='");
+    if (json_too_deep(value))
+        throw PresetError(shown_text, "", "the value is nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
     try {
         o.value = Json::parse(value.begin(), value.end()).dump();
     } catch (const Json::exception& e) {

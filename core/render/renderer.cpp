@@ -12,7 +12,6 @@ namespace shadelab {
 
 namespace {
 
-constexpr int kBandRows = 16;                  // rows per unit of parallel raster work
 constexpr std::size_t kMaxVertexGrain = 4096;  // at most this many vertices per unit of parallel vertex work
 constexpr std::size_t kMaxTriangleGrain = 8192;
 
@@ -64,6 +63,18 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     case Shading::phong: render_with(phong_, mesh, settings, projection); break;
     }
     return radiance_;
+}
+
+std::size_t Renderer::allocated_bytes() const {
+    std::size_t bytes = radiance_.pixels.capacity() * sizeof(glm::vec3) + depth_.capacity() * sizeof(float) +
+                        screen_.capacity() * sizeof(ScreenVertex) + flat_.face_radiance.capacity() * sizeof(glm::vec3) +
+                        gouraud_.vertex_radiance.capacity() * sizeof(glm::vec3) + scratch_.capacity() * sizeof(BandScratch);
+    for (const BandScratch& s : scratch_) bytes += (s.depth.capacity() + s.varying.capacity()) * sizeof(float);
+    for (const Chunk& c : chunks_) {
+        bytes += c.triangles.capacity() * sizeof(ScreenTriangle) + c.bins.capacity() * sizeof(c.bins[0]);
+        for (const auto& bin : c.bins) bytes += bin.capacity() * sizeof(bin[0]);
+    }
+    return bytes;
 }
 
 template <class Model>

@@ -4,6 +4,7 @@
 #include "core/render/flat_shading.h"
 #include "core/render/gouraud_shading.h"
 #include "core/render/image.h"
+#include "core/render/memory_budget.h"
 #include "core/render/phong_shading.h"
 #include "core/render/raster.h"
 #include "core/model/mesh.h"
@@ -49,6 +50,10 @@ public:
     // a new one): at 2048^2 a copy would be another 48 MB.
     Image take_image() { return std::exchange(radiance_, Image()); }
 
+    // The bytes the renderer's buffers hold now (their capacities): what
+    // estimate_render_memory (memory_budget.h) bounds.
+    std::size_t allocated_bytes() const;
+
 private:
     // Batch points [at, at + count) are the image's pixels [pixel, pixel + count).
     struct BatchRun {
@@ -59,8 +64,8 @@ private:
     // (0: no surface) and the winning triangle's varyings there, one array per varying;
     // and a batched model's (Phong's) shading batch, with the runs of pixels its points came from. The
     // per-pixel arrays have kSpanLanes floats of slack past the band, so that a span's
-    // last group of lanes may read past its end (it writes only the lanes inside).
-    static constexpr int kSpanLanes = 8;
+    // last group of lanes may read past its end (it writes only the lanes inside);
+    // kSpanLanes is in memory_budget.h, beside the estimate that counts it.
     struct BandScratch {
         std::vector<float> depth;
         std::vector<float> varying; // Varyings::kMax arrays as long as `depth`

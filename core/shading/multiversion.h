@@ -5,9 +5,10 @@
 //
 // Not under ThreadSanitizer: the loader calls the clone's resolver before the TSan
 // runtime exists, and the resolver's instrumentation then crashes at start-up.
+// Not with clang (the fuzz build): clang 14 cannot clone function templates.
 #pragma once
 
-#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
+#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__) && !defined(__clang__)
 #define SHADELAB_MULTIVERSIONED [[gnu::target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")]]
 #else
 #define SHADELAB_MULTIVERSIONED

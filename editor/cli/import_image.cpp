@@ -4,6 +4,7 @@
 #include "editor/cli/importers.h"
 
 #include "core/formats/atomic_file.h"
+#include "core/formats/bounded_read.h"
 #include "core/formats/image_io.h"
 #include "core/formats/preset_io.h"
 
@@ -16,7 +17,11 @@ namespace shadelab::cli {
 int import_image(const ImportRequest& options) {
     std::optional<std::string> text;
     try {
+        check_bounded(options.input, kImageRead);  // before the image library opens it
         text = read_preset_metadata(options.input);
+    } catch (const BoundedReadError& e) {
+        std::cerr << "shadelab import: " << e.what() << "\n";
+        return kExitBadInput;
     } catch (const ImageIoError& e) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitBadInput;

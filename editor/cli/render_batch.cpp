@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 
 namespace shadelab::cli {
 
@@ -58,6 +59,29 @@ Image output_image(std::vector<RenderedVariant>& variants, const PlannedPreset& 
     return compose_grid(cells, style);
 }
 
+// A render over the --max-memory budget, refused before anything is allocated.
+struct OverBudget : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+void check_memory(const PlannedPreset& planned, const Scene& scene, ThreadPool* pool, std::uint64_t budget) {
+    std::uint64_t file_bytes = 0;
+    if (scene.mesh.shape == MeshShape::file) {
+        std::error_code ec;
+        const std::filesystem::path path(scene.mesh.path);
+        const std::filesystem::path found = path.is_absolute() ? path : std::filesystem::path(planned.source).parent_path() / path;
+        file_bytes = std::filesystem::file_size(found, ec);
+        if (ec) file_bytes = 0;  // a missing mesh is the loader's message
+    }
+    const RenderMemory need = estimate_render_memory(scene, pool ? pool->size() : 1, file_bytes);
+    if (need.total() > budget)
+        throw OverBudget(planned.source + ": the render needs about " + byte_size_text(need.total()) + " (" +
+                         std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height) + ", " +
+                         std::to_string(mesh_counts(scene.mesh, file_bytes).triangles) +
+                         " triangles), more than the --max-memory budget of " + byte_size_text(budget) +
+                         " (docs/reliability.md)");
+}
+
 JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSettings& settings, ThreadPool* pool) {
     const auto start = std::chrono::steady_clock::now();
     const PlannedPreset& planned = plan.presets[job.preset];
@@ -77,6 +101,7 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
             Scene& scene = v.preset.scene ? *v.preset.scene : v.preset.scene.emplace();
             if (job.frame) scene.camera = turntable_camera(scene.camera, *job.frame, settings.turntable_frames);
             const Material material = v.preset.material.value_or(Material{});
+            check_memory(planned, scene, pool, settings.max_memory);
             // A glTF mesh ("shape": "file") is relative to the preset's folder (docs/gltf.md).
             const Mesh mesh = build_mesh(scene.mesh, std::filesystem::path(planned.source).parent_path(), &result.warnings);
             for (double& ms : repeat_ms) {
@@ -132,6 +157,9 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
         }
         result.ok = true;
     } catch (const GltfError& e) {
+        result.error = e.what();
+        result.bad_input = true;
+    } catch (const OverBudget& e) {
         result.error = e.what();
         result.bad_input = true;
     } catch (const std::filesystem::filesystem_error& e) {

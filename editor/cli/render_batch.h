@@ -6,6 +6,7 @@
 #include "core/render/image.h"
 #include "editor/cli/render_plan.h"
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct BatchSettings {
     std::string stdout_format = "png";
     bool keep_for_sheet = false;      // keep each output's image for the contact sheet
     bool sheet_is_float = false;      // ... as radiance (an .exr/.hdr sheet) rather than display values
+    std::uint64_t max_memory = std::uint64_t{8} << 30;  // --max-memory: a render estimated above it is refused
 };
 
 struct JobResult {

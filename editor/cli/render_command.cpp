@@ -4,7 +4,9 @@
 // render_progress (what the user sees), core/contact_sheet (the grids).
 #include "editor/cli/commands.h"
 
+#include "core/formats/bounded_read.h"
 #include "core/render/contact_sheet.h"
+#include "core/render/memory_budget.h"
 #include "core/formats/image_io.h"
 #include "editor/cli/render_batch.h"
 #include "editor/cli/render_options.h"
@@ -63,11 +65,14 @@ JobResult write_contact_sheet(const RenderPlan& plan, const std::vector<JobResul
 
 int run_render(const RenderRequest& r) {
     std::string stdin_text;
-    if (std::find(r.inputs.begin(), r.inputs.end(), "-") != r.inputs.end())
-        stdin_text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
     RenderPlan plan;
     try {
+        if (std::find(r.inputs.begin(), r.inputs.end(), "-") != r.inputs.end())
+            stdin_text = read_bounded_fd(STDIN_FILENO, "standard input", kPresetRead);
         plan = plan_render(r, stdin_text);
+    } catch (const BoundedReadError& e) {
+        std::cerr << "shadelab render: " << e.what() << "\n";
+        return kExitBadInput;
     } catch (const UsageError& e) {
         std::cerr << "shadelab render: " << e.what() << "\n";
         return kExitBadInput;
@@ -83,6 +88,7 @@ int run_render(const RenderRequest& r) {
 
     BatchSettings settings;
     settings.threads = r.jobs;
+    settings.max_memory = parse_byte_size(r.max_memory).value_or(kDefaultMaxRenderBytes);
     settings.repeat = r.repeat;
     settings.turntable_frames = r.turntable;
     settings.bits = r.bits;

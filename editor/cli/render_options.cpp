@@ -2,6 +2,7 @@
 
 #include "core/model/enum_names.h"
 #include "core/model/model.h"
+#include "core/render/memory_budget.h"
 
 namespace shadelab::cli {
 
@@ -89,6 +90,11 @@ void add_render_options(CLI::App& c, RenderRequest& r) {
     c.add_option("--compare", r.compare,
                  "FIELD=A,B,...: render each variant side by side, labelled (shading=flat,gouraud,phong; "
                  "specular_model=phong,blinn-phong; any field path)");
+    c.add_option("--max-memory", r.max_memory,
+                 "The most memory one image's render may need, e.g. 4G or 512M (default 8G); a larger one is refused")
+        ->check([](const std::string& text) {
+            return parse_byte_size(text) ? std::string() : "expected a size such as 4G, 512M or 100000K, got " + text;
+        });
     c.add_option("--turntable", r.turntable, "Render N frames orbiting the camera around its target, numbered {frame}")
         ->check(CLI::Range(1, 100000));
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 namespace shadelab {
 namespace {
@@ -76,13 +77,55 @@ TEST(MtlExport, WritesTheDocumentedMapping) {
     m.ks = {0.25, 0.25, 0.25};
     m.shininess = 51.2;
     const std::string text = format_mtl("My gold", m, "line one\nline two");
-    EXPECT_NE(text.find("# line one\n# line two\nnewmtl My gold\nKa 0.1 0.2 0.3\nKd 1 0.5 0\nKs 0.25 0.25 0.25\nNs 51.2\nillum 2\n"),
+    EXPECT_NE(text.find("# line one\n# line two\n# name: My gold\nnewmtl My_gold\nKa 0.1 0.2 0.3\nKd 1 0.5 0\nKs 0.25 0.25 0.25\nNs 51.2\nillum 2\n"),
               std::string::npos)
         << text;
     m.ks = Color(0.0);
     EXPECT_NE(format_mtl("matte", m).find("\nKs 0 0 0\nNs 51.2\nillum 1\n"), std::string::npos);
-    // A name is one line in MTL.
-    EXPECT_NE(format_mtl("two\nlines", m).find("newmtl two lines\n"), std::string::npos);
+    // A name is one word in MTL; the name as shown is a comment before it.
+    EXPECT_NE(format_mtl("two\nlines", m).find("# name: two lines\nnewmtl two_lines\n"), std::string::npos);
+    // A name that is one word already gets no comment.
+    EXPECT_EQ(format_mtl("matte", m).find("# name:"), std::string::npos);
+}
+
+TEST(MtlExport, NamesAreOneWordThatEveryReaderSplitsTheSame) {
+    EXPECT_EQ(mtl_name("Black rubber"), "Black_rubber");
+    EXPECT_EQ(mtl_name("a\tb\rc\nd e"), "a_b_c_d_e");
+    EXPECT_EQ(mtl_name("too/bright"), "too/bright");
+    EXPECT_EQ(mtl_name(""), "material");
+    EXPECT_EQ(mtl_name("Gold"), "Gold");
+}
+
+// The first word of each newmtl line, as the simplest MTL readers take it.
+std::vector<std::string> first_word_names(const std::string& text) {
+    std::vector<std::string> names;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("newmtl ", 0) != 0) continue;
+        const std::string rest = line.substr(7);
+        names.push_back(rest.substr(0, rest.find(' ')));
+    }
+    return names;
+}
+
+TEST(MtlRoundTrip, ANameWithBlanksComesBackFromEveryReader) {
+    Material m;
+    m.kd = {0.02, 0.02, 0.02};
+    const std::string text = format_mtl("Black rubber", m) + format_mtl("Gold", m) + format_mtl("red  and\tblue", m);
+    EXPECT_NE(text.find("# name: Black rubber\nnewmtl Black_rubber\n"), std::string::npos) << text;
+    // A reader that splits at the first blank sees the same three materials.
+    EXPECT_EQ(first_word_names(text), (std::vector<std::string>{"Black_rubber", "Gold", "red__and_blue"}));
+    // tinyobjloader (through our reader) sees them too, and the comments restore the names shown.
+    const std::vector<Preset> back = parse_mtl(text, "names.mtl");
+    ASSERT_EQ(back.size(), 3u);
+    EXPECT_EQ(back[0].name, "Black rubber");
+    EXPECT_EQ(back[1].name, "Gold");
+    EXPECT_EQ(back[2].name, "red  and\tblue");
+    EXPECT_EQ(back[0].material->kd, Color(0.02, 0.02, 0.02));
+    // A "# name:" comment that does not match its newmtl word is only a comment.
+    const std::vector<Preset> other = parse_mtl("# name: Something else\nnewmtl Gold\nKd 1 1 1\n", "other.mtl");
+    ASSERT_EQ(other.size(), 1u);
+    EXPECT_EQ(other[0].name, "Gold");
 }
 
 // Export -> import gives back every shipped material exactly.

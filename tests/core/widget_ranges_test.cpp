@@ -131,5 +131,24 @@ TEST(WidgetRanges, EveryAliasNamesATableField) {
     }
 }
 
+// The two states no range can exclude, which the widgets therefore refuse
+// themselves (ui/widgets.cpp, ui/render_panel.cpp; tests/ui/widget_ranges_test.cpp):
+// the loader refuses a zero direction and an eye on its target.
+TEST(WidgetStates, TheLoaderRefusesAZeroDirectionAndAnEyeOnItsTarget) {
+    const auto refused = [](const std::string& scene) {
+        try {
+            parse_preset(R"({"shadelab": 1, "scene": )" + scene + "}", "w.json");
+            return std::string("(accepted)");
+        } catch (const PresetError& e) {
+            return std::string(e.what());
+        }
+    };
+    EXPECT_EQ(refused(R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"),
+              "w.json: scene.lights[0].direction: must not be [0, 0, 0]");
+    EXPECT_EQ(refused(R"({"camera": {"eye": [1, 2, 3], "target": [1, 2, 3]}})"),
+              "w.json: scene.camera.target: must differ from scene.camera.eye");
+    EXPECT_TRUE(preset_field("scene.lights[].direction").nonzero);  // what the widget reads
+}
+
 }  // namespace
 }  // namespace shadelab

@@ -16,6 +16,13 @@ if [ "$1" = "--replay" ]; then
 fi
 fuzzer=$1 corpus=$2 artifacts=$3
 seconds=${SHADELAB_FUZZ_SECONDS:-20}
+# The time is split in two runs: the first at libFuzzer's default lengths
+# (small inputs, many executions), the second with inputs up to
+# SHADELAB_FUZZ_MAX_LEN bytes (default 1 MiB) and no slow growth of lengths,
+# so that every target also meets large inputs (docs/reliability.md).
+max_len=${SHADELAB_FUZZ_MAX_LEN:-1048576}
+small_seconds=$(( (seconds + 1) / 2 ))
+large_seconds=$(( seconds - small_seconds ))
 # A dictionary beside the corpus (tests/fuzz/<name>.dict) teaches the fuzzer the format's words.
 dict="$(dirname "$corpus")/../$(basename "$corpus").dict"
 dict_option=()
@@ -28,5 +35,13 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 mkdir -p "$artifacts"
 echo "fuzzing $(basename "$fuzzer") for ${seconds}s from $corpus; crashes go to $artifacts"
-"${no_aslr[@]}" "$fuzzer" "${dict_option[@]}" "${extra[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
-  -artifact_prefix="$artifacts/" "$scratch" "$corpus"
+run() {
+  "${no_aslr[@]}" "$fuzzer" "${dict_option[@]}" "${extra[@]}" "$@" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+    -artifact_prefix="$artifacts/" "$scratch" "$corpus"
+}
+echo "default lengths: ${small_seconds}s"
+run -max_total_time="$small_seconds"
+if [ "$large_seconds" -gt 0 ]; then
+  echo "inputs up to $max_len bytes: ${large_seconds}s"
+  run -max_total_time="$large_seconds" -max_len="$max_len" -len_control=0
+fi
