@@ -81,6 +81,8 @@ void Editor::wait_for_events() {
     } else if (autosave_.due) {
         const double seconds = std::chrono::duration<double>(*autosave_.due - std::chrono::steady_clock::now()).count();
         glfwWaitEventsTimeout(std::max(0.0, seconds));
+    } else if (!session_.document().path().empty()) {
+        glfwWaitEventsTimeout(1.0);  // to notice, about once a second, another writer's change to the file
     } else {
         glfwWaitEvents();
     }
@@ -107,6 +109,7 @@ void Editor::draw() {
     if (ImGuiWindow* side = ImGui::FindWindowByName(kInspectorWindow)) right = side->Pos.x;
     draw_preview(left, top, right, bottom);
     draw_status_bar(status_height);
+    check_file_on_disk();
     draw_dialogs();
 
     // A finished edit (no widget is held any more) is one undo step, named
@@ -139,8 +142,18 @@ void Editor::open_preset(const std::filesystem::path& path) {
 }
 
 void Editor::save() {
-    // An untitled document asks for a name first.
-    if (session_.save() == Session::SaveOutcome::needs_name) run_command(Command::save_as);
+    // An untitled document asks for a name first; a file another writer changed asks what to do.
+    const Session::SaveOutcome outcome = session_.save();
+    if (outcome == Session::SaveOutcome::needs_name) run_command(Command::save_as);
+    if (outcome == Session::SaveOutcome::changed_on_disk) dialogs_.show(Dialogs::Kind::changed_on_disk);
+}
+
+void Editor::check_file_on_disk() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < dialogs_.next_disk_check) return;
+    dialogs_.next_disk_check = now + std::chrono::seconds(1);
+    dialogs_.file_changed = session_.file_changed_on_disk();
+    if (!dialogs_.file_changed) dialogs_.change_dismissed = false;
 }
 
 void Editor::schedule_autosave() {

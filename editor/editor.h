@@ -87,6 +87,10 @@ private:
     // editor.cpp: the frame's follow-ups to the session's file operations.
     void open_preset(const std::filesystem::path& path);
     void save();
+    // About once a second: has another writer changed the open file? (a stat)
+    void check_file_on_disk();
+    // Reload: the file as another writer left it, unsaved edits dropped.
+    void reload_from_disk();
     void schedule_autosave();
     void autosave_if_due();
 

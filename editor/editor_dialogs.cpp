@@ -1,5 +1,6 @@
 // The modal dialogs (open, save as, save to a file, unsaved changes, restore
-// after a crash) and the Help and Log windows.
+// after a crash, a file changed on disk by another writer), the notice of such
+// a change, and the Help and Log windows.
 #include "editor/editor.h"
 
 #include "core/formats/preset_io.h"
@@ -20,6 +21,11 @@ void Editor::after_unsaved_check(std::function<void()> then) {
     }
     dialogs_.after_unsaved = std::move(then);
     dialogs_.show(Dialogs::Kind::unsaved);
+}
+
+void Editor::reload_from_disk() {
+    if (session_.reload()) autosave_.saved = session_.document().model();
+    dialogs_.file_changed = session_.file_changed_on_disk();
 }
 
 void Editor::draw_dialogs() {
@@ -136,6 +142,27 @@ void Editor::draw_dialogs() {
             }
             break;
         }
+        case Kind::changed_on_disk: {
+            if (begin_modal("File changed on disk")) {
+                ImGui::Text("%s was changed by another program since you opened or saved it.",
+                            document.path().string().c_str());
+                ImGui::TextUnformatted("Reload it (your unsaved edits are lost), or overwrite it with your version?");
+                if (ImGui::Button("Reload", ImVec2(button, 0))) {
+                    close();
+                    reload_from_disk();
+                }
+                ImGui::SameLine();
+                if (ImGui::Button("Overwrite", ImVec2(button, 0))) {
+                    close();
+                    session_.save(true);
+                    dialogs_.file_changed = false;
+                }
+                ImGui::SameLine();
+                cancel_question();
+                ImGui::EndPopup();
+            }
+            break;
+        }
         case Kind::restore: {
             if (begin_modal("Restore unsaved work?")) {
                 const Autosave& autosave = autosave_.autosave;
@@ -160,6 +187,19 @@ void Editor::draw_dialogs() {
             }
             break;
         }
+    }
+
+    // Not a modal: the notice waits beside the work until it is answered.
+    if (dialogs_.file_changed && !dialogs_.change_dismissed && dialogs_.shown == Kind::none) {
+        ImGui::SetNextWindowPos(ImVec2(centre.x, ImGui::GetMainViewport()->WorkPos.y + ImGui::GetFrameHeight() * 2),
+                                ImGuiCond_Appearing, ImVec2(0.5f, 0.0f));
+        if (ImGui::Begin("Changed on disk", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse)) {
+            ImGui::TextColored(ui::kErrorColour, "%s was changed by another program.", document.path().filename().string().c_str());
+            if (ImGui::Button("Reload", ImVec2(button, 0))) reload_from_disk();
+            ImGui::SameLine();
+            if (ImGui::Button("Keep mine", ImVec2(button, 0))) dialogs_.change_dismissed = true;
+        }
+        ImGui::End();
     }
 
     if (dialogs_.show_help) {

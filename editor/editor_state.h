@@ -78,13 +78,17 @@ struct ThumbnailTextures {
 };
 
 struct Dialogs {
-    enum class Kind { none, open, save_as, save_file, unsaved, restore };
+    enum class Kind { none, open, save_as, save_file, unsaved, restore, changed_on_disk };
     Kind shown = Kind::none;
     bool opened = false;                   // its popup was opened
     std::function<void()> after_unsaved;  // what the unsaved-changes question was asked for
     std::string save_as_name;
     ui::FileBrowser browser;
     bool show_help = false, show_log = false;
+    // Another writer changed the open file (checked about once a second): the
+    // notice offers Reload until it is reloaded, saved over or dismissed.
+    bool file_changed = false, change_dismissed = false;
+    std::chrono::steady_clock::time_point next_disk_check{};
 
     void show(Kind kind) {
         shown = kind;

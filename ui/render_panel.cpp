@@ -84,8 +84,15 @@ void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
     }
 
     section("Camera");
+    // The loader refuses an eye on its target (no view direction): an edit that
+    // would put it there keeps the previous value.
+    const Camera before = scene.camera;
     vector_field(ctx, "eye", scene.camera.eye, preset_field("scene.camera.eye"));
     vector_field(ctx, "target", scene.camera.target, preset_field("scene.camera.target"));
+    if (scene.camera.eye == scene.camera.target) {
+        scene.camera.eye = before.eye;
+        scene.camera.target = before.target;
+    }
     number_field(ctx, "fov y", scene.camera.fov_y, preset_field("scene.camera.fov_y"), "%.1f°", 0.2f);
     if (ImGui::Button("reset camera")) {
         scene.camera = Camera{};

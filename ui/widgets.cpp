@@ -122,7 +122,11 @@ bool number_field(PanelContext& ctx, const char* label, double& value, const Fie
 
 bool vector_field(PanelContext& ctx, const char* label, Vec3& value, const Field& field) {
     const FieldInterval range = widget_interval(field);
-    return vector_field(ctx, label, value, range.min, range.max, help_of(field).c_str());
+    const Vec3 before = value;
+    const bool changed = vector_field(ctx, label, value, range.min, range.max, help_of(field).c_str());
+    // The loader refuses [0, 0, 0] for such a field (a direction): the drag stops short of it.
+    if (changed && field.nonzero && value == Vec3(0.0)) value = before;
+    return changed && !(value == before);
 }
 
 bool log_slider(PanelContext& ctx, const char* label, double& value, const Field& field) {

@@ -4,6 +4,8 @@
 #include "core/formats/mesh_source.h"
 #include "core/formats/preset_io.h"
 
+#include <sys/stat.h>
+
 #include <exception>
 #include <utility>
 
@@ -46,6 +48,23 @@ std::string Session::entry_name_of(const std::filesystem::path& path) const {
     return name;
 }
 
+FileStamp file_stamp(const std::filesystem::path& path) {
+    struct stat st {};
+    if (path.empty() || ::stat(path.c_str(), &st) != 0) return {};
+    return {true, static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino),
+            static_cast<std::uint64_t>(st.st_size),
+            static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec};
+}
+
+bool Session::file_changed_on_disk() const {
+    return !document_.path().empty() && file_stamp(document_.path()) != disk_stamp_;
+}
+
+bool Session::reload() {
+    if (document_.path().empty()) return false;
+    return open(std::filesystem::path(document_.path()));
+}
+
 void Session::remember(const std::filesystem::path& path) { settings_.last_preset = std::filesystem::absolute(path).string(); }
 
 bool Session::open(const std::filesystem::path& path) {
@@ -53,6 +72,7 @@ bool Session::open(const std::filesystem::path& path) {
     try {
         const Preset preset = found_from(load_preset(path, &warnings), path);
         document_.open(preset, path);
+        disk_stamp_ = file_stamp(path);
         library_name_ = entry_name_of(path);
         for (const std::string& w : warnings) log_.error("warning: " + w);
         log_.info("Opened " + path.string());
@@ -64,13 +84,18 @@ bool Session::open(const std::filesystem::path& path) {
     }
 }
 
-Session::SaveOutcome Session::save() {
+Session::SaveOutcome Session::save(bool overwrite_changes) {
+    if (!overwrite_changes && file_changed_on_disk()) {
+        log_.error(document_.path().string() + " changed on disk since it was opened: reload it, or save again to overwrite");
+        return SaveOutcome::changed_on_disk;
+    }
     if (!library_name_.empty()) {
         try {
             // A shipped preset is read-only: saving it makes the user's own copy, which shadows it.
             const Preset preset = relative_to(document_.to_preset(), library_.user_dir());
             const std::filesystem::path path = library_.save(library_name_, preset);
             document_.mark_saved(path, document_.name());
+            disk_stamp_ = file_stamp(path);
             remember(path);
             log_.info("Saved " + library_name_ + " to " + path.string());
             refresh_library();
@@ -91,6 +116,7 @@ bool Session::save_to(const std::filesystem::path& path) {
         if (document_.path().empty() || path != document_.path()) preset.name = path.stem().string();
         write_file_atomically(path, format_preset(preset));
         document_.mark_saved(path, preset.name);
+        disk_stamp_ = file_stamp(path);
         library_name_ = entry_name_of(path);
         remember(path);
         log_.info("Saved " + path.string());
@@ -109,6 +135,7 @@ bool Session::save_as(const std::string& name) {
         preset.name = name;
         const std::filesystem::path path = library_.save_as(name, preset);
         document_.mark_saved(path, name);
+        disk_stamp_ = file_stamp(path);
         library_name_ = name;
         remember(path);
         log_.info("Saved as " + name + " (" + path.string() + ")");
@@ -127,6 +154,7 @@ bool Session::rename(const std::string& from, const std::string& to) {
         if (library_name_ == from) {
             library_name_ = to;
             document_.set_file(path, to);
+            disk_stamp_ = file_stamp(path);
         }
         log_.info("Renamed " + from + " to " + to);
         renamed = true;
@@ -158,6 +186,7 @@ bool Session::remove(const std::string& name) {
             // The shipped preset it shadowed (if any) is not this work: it has no file now.
             library_name_.clear();
             document_.set_file({}, document_.name());
+            disk_stamp_ = {};
         }
         log_.info("Deleted " + name + " (kept as a .bak file)");
         removed = true;

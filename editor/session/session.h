@@ -14,12 +14,24 @@
 #include "editor/session/log.h"
 #include "editor/session/settings.h"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace shadelab::editor {
+
+// What a file on disk is, cheaply: a stat, no read. Another writer's save
+// (an atomic rename: a new inode) or an edit in place (a new size or time)
+// changes it.
+struct FileStamp {
+    bool exists = false;
+    std::uint64_t device = 0, inode = 0, size = 0;
+    std::int64_t modified_ns = 0;
+    bool operator==(const FileStamp&) const = default;
+};
+FileStamp file_stamp(const std::filesystem::path& path);
 
 // Which part of a preset applying it replaces.
 enum class PresetPart { both, material, scene };
@@ -48,11 +60,21 @@ public:
     // when it cannot be read.
     bool open(const std::filesystem::path& path);
 
-    enum class SaveOutcome { saved, failed, needs_name };
+    enum class SaveOutcome { saved, failed, needs_name, changed_on_disk };
     // Saves where the document came from: a library entry into the user's
     // library (a shipped one gets a user copy that shadows it), a file into
-    // that file. An untitled document needs a name first (needs_name).
-    SaveOutcome save();
+    // that file. An untitled document needs a name first (needs_name). When
+    // the document's file changed on disk since it was opened or saved
+    // (another writer), nothing is written (changed_on_disk) unless
+    // `overwrite_changes`: the frame asks first.
+    SaveOutcome save(bool overwrite_changes = false);
+
+    // True when the document's file is no longer what was opened or last
+    // saved (another process wrote, replaced or deleted it). A stat: cheap
+    // enough for the frame to call about once a second.
+    bool file_changed_on_disk() const;
+    // Reads the document's file again, dropping unsaved edits (Reload).
+    bool reload();
     // Writes the document to the file `path` (atomically); the document takes
     // the file's name unless it is the file it came from.
     bool save_to(const std::filesystem::path& path);
@@ -82,6 +104,7 @@ private:
     Document document_;
     std::vector<LibraryEntry> entries_;
     std::string library_name_;
+    FileStamp disk_stamp_;  // of document_.path() when it was opened or last saved
 };
 
 // The editor keeps a file mesh's path absolute while it edits (core/model/mesh.h):
