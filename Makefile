@@ -13,7 +13,7 @@ PACKAGES := build-essential cmake ninja-build pkg-config \
   help2man
 # The tests: GoogleTest, Xvfb and its drivers, clang for libFuzzer, man for the man
 # pages, dpkg-shlibdeps (dpkg-dev) for the package test.
-TEST_PACKAGES := libgtest-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev
+TEST_PACKAGES := libgtest-dev libosmesa6-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev
 # bench/: Google Benchmark and OSMesa (the llvmpipe reference).
 BENCH_PACKAGES := libbenchmark-dev libosmesa6-dev
 # make deb: dpkg-shlibdeps (dpkg-dev) computes Depends; lintian checks the package.

@@ -115,7 +115,7 @@ private:
 const Field& field(std::string_view path) { return preset_field(path); }
 
 Material read_material(Reader& r, const Json& j) {
-    r.expect_object(j, "material", "/material", {"ka", "kd", "ks", "shininess"});
+    r.expect_object(j, "material", "/material", {"ka", "kd", "ks", "shininess", "emission"});
     Material m;
     r.optional_field(j, "ka", [&](const Json& v) { m.ka = r.vec3(v, "material.ka", field("material.ka")); });
     r.optional_field(j, "kd", [&](const Json& v) { m.kd = r.vec3(v, "material.kd", field("material.kd")); });
@@ -123,15 +123,19 @@ Material read_material(Reader& r, const Json& j) {
     r.optional_field(j, "shininess", [&](const Json& v) {
         m.shininess = r.number(v, "material.shininess", field("material.shininess"));
     });
+    r.optional_field(j, "emission", [&](const Json& v) {
+        m.emission = r.vec3(v, "material.emission", field("material.emission"));
+    });
     return m;
 }
 
 Light read_light(Reader& r, const Json& j, const std::string& path, const std::string& pointer) {
     r.expect_object(j, path, pointer,
-                    {"type", "position", "direction", "diffuse", "specular", "attenuation", "intensity", "enabled"});
+                    {"type", "position", "direction", "ambient", "diffuse", "specular", "attenuation", "spot_direction",
+                     "spot_cutoff", "spot_exponent", "intensity", "enabled"});
     Light light;
     auto type = j.find("type");
-    if (type == j.end()) r.fail(path + ".type", "required field missing (\"point\" or \"directional\")");
+    if (type == j.end()) r.fail(path + ".type", "required field missing (\"point\", \"directional\" or \"spot\")");
     light.type = r.enumeration<LightType>(*type, path + ".type", field("scene.lights[].type"));
     // Reads member `key` of the light as the table's field scene.lights[].key.
     auto vec3_member = [&](const char* key, Vec3& out) {
@@ -143,6 +147,13 @@ Light read_light(Reader& r, const Json& j, const std::string& path, const std::s
     vec3_member("direction", light.direction);
     vec3_member("diffuse", light.diffuse);
     vec3_member("specular", light.specular);
+    vec3_member("ambient", light.ambient);
+    vec3_member("spot_direction", light.spot_direction);
+    for (auto [key, out] : {std::pair<const char*, double*>{"spot_cutoff", &light.spot_cutoff},
+                            {"spot_exponent", &light.spot_exponent}})
+        r.optional_field(j, key, [&](const Json& v) {
+            *out = r.number(v, path + "." + key, field("scene.lights[]." + std::string(key)));
+        });
     r.optional_field(j, "intensity", [&](const Json& v) {
         light.intensity = r.number(v, path + ".intensity", field("scene.lights[].intensity"));
     });
@@ -196,7 +207,7 @@ MeshSpec read_mesh(Reader& r, const Json& m, MeshSpec mesh) {
 RenderSettings read_render(Reader& r, const Json& s, RenderSettings rs) {
     r.expect_object(s, "scene.render", "/scene/render",
                     {"width", "height", "background", "shading", "specular_model", "viewer", "overflow",
-                     "perspective_correct"});
+                     "perspective_correct", "attenuation_limit", "two_sided"});
     const Field& width = field("scene.render.width");
     const Field& height = field("scene.render.height");
     r.optional_field(s, "width", [&](const Json& v) { rs.width = r.integer(v, "scene.render.width", width, int(width.min)); });
@@ -221,6 +232,10 @@ RenderSettings read_render(Reader& r, const Json& s, RenderSettings rs) {
     r.optional_field(s, "perspective_correct", [&](const Json& v) {
         rs.perspective_correct = r.boolean(v, "scene.render.perspective_correct");
     });
+    r.optional_field(s, "attenuation_limit", [&](const Json& v) {
+        rs.attenuation_limit = r.boolean(v, "scene.render.attenuation_limit");
+    });
+    r.optional_field(s, "two_sided", [&](const Json& v) { rs.two_sided = r.boolean(v, "scene.render.two_sided"); });
     return rs;
 }
 

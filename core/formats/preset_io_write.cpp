@@ -1,4 +1,7 @@
-// Writing a preset: the canonical text of format version 1 (docs/presets.md).
+// Writing a preset: the canonical text of format version 1 (docs/presets.md). The
+// OpenGL fields (emission, a light's ambient, spot lights, attenuation_limit, two_sided)
+// are written only where they differ from their defaults, so that a preset that does
+// not use them keeps the text it had before they existed.
 #include "core/formats/preset_io_json.h"
 
 #include "core/model/enum_names.h"
@@ -83,6 +86,7 @@ Json preset_document(const Preset& preset) {
         const Material& m = *preset.material;
         root["material"] = {{"ka", write_vec3(m.ka)}, {"kd", write_vec3(m.kd)}, {"ks", write_vec3(m.ks)},
                             {"shininess", m.shininess}};
+        if (m.emission != Material{}.emission) root["material"]["emission"] = write_vec3(m.emission);
     }
     if (preset.scene) {
         const Scene& s = *preset.scene;
@@ -90,12 +94,19 @@ Json preset_document(const Preset& preset) {
         for (const Light& l : s.lights) {
             Json light;
             light["type"] = std::string(enum_name(l.type));
-            if (l.type == LightType::point) light["position"] = write_vec3(l.position);
+            const bool positional = l.type != LightType::directional;
+            if (positional) light["position"] = write_vec3(l.position);
             else light["direction"] = write_vec3(l.direction);
+            if (l.ambient != Light{}.ambient) light["ambient"] = write_vec3(l.ambient);
             light["diffuse"] = write_vec3(l.diffuse);
             light["specular"] = write_vec3(l.specular);
-            if (l.type == LightType::point)
+            if (positional)
                 light["attenuation"] = {{"c1", l.attenuation.c1}, {"c2", l.attenuation.c2}, {"c3", l.attenuation.c3}};
+            if (l.type == LightType::spot) {
+                light["spot_direction"] = write_vec3(l.spot_direction);
+                light["spot_cutoff"] = l.spot_cutoff;
+                light["spot_exponent"] = l.spot_exponent;
+            }
             light["intensity"] = l.intensity;
             light["enabled"] = l.enabled;
             lights.push_back(light);
@@ -113,6 +124,10 @@ Json preset_document(const Preset& preset) {
               {"viewer", std::string(enum_name(r.viewer))}, {"overflow", std::string(enum_name(r.overflow))},
               {"perspective_correct", r.perspective_correct}}},
         };
+        const RenderSettings defaults{};
+        Json& render = root["scene"]["render"];
+        if (r.attenuation_limit != defaults.attenuation_limit) render["attenuation_limit"] = r.attenuation_limit;
+        if (r.two_sided != defaults.two_sided) render["two_sided"] = r.two_sided;
     }
     for (const auto& [pointer, value] : preset.unknown_fields) {
         const Json::json_pointer where(pointer);

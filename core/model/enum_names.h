@@ -35,8 +35,8 @@ struct EnumNames<Overflow> {
 };
 template <>
 struct EnumNames<LightType> {
-    static constexpr std::array<std::pair<LightType, std::string_view>, 2> table{
-        {{LightType::point, "point"}, {LightType::directional, "directional"}}};
+    static constexpr std::array<std::pair<LightType, std::string_view>, 3> table{
+        {{LightType::point, "point"}, {LightType::directional, "directional"}, {LightType::spot, "spot"}}};
 };
 template <>
 struct EnumNames<MeshShape> {

@@ -61,6 +61,11 @@ const std::array kFields{
           .help = "n: the specular (shininess) exponent of (R·V)^n or (N·H)^n; larger n, a smaller and sharper "
                   "highlight. The widget offers 1 to 1000 on a logarithmic scale.",
           .default_value = [] { return one(model_defaults().material.shininess); }},
+    Field{.path = "material.emission", .type = FieldType::rgb, .min = 0, .widget = kLightInterval, .symbol = "k_e",
+          .aliases = {"emission"},
+          .help = "ke: the material's emission (OpenGL's GL_EMISSION), per RGB channel >= 0; added to I as it is, "
+                  "unattenuated and unlit.",
+          .default_value = [] { return three(model_defaults().material.emission); }},
 
     Field{.path = "scene.ambient", .type = FieldType::rgb, .min = 0, .widget = kLightInterval, .symbol = "L_a",
           .aliases = {"ambient"},
@@ -71,15 +76,21 @@ const std::array kFields{
           .default_value = [] { return one(double(model_defaults().scene.lights.size())); }},
     Field{.path = "scene.lights[].type", .type = FieldType::enumeration, .choices = enum_choices<LightType>,
           .help = "point: a light at a position, attenuated by f_att; directional: a light at infinity, "
-                  "L = −normalize(direction), f_att = 1."},
+                  "L = −normalize(direction), f_att = 1; spot: a point light with OpenGL's cone (spot_direction, "
+                  "spot_cutoff, spot_exponent)."},
     Field{.path = "scene.lights[].position", .type = FieldType::vec3, .widget = kWorldInterval,
-          .help = "The point light's position; L = normalize(position − P). Right-drag in the preview moves it.",
+          .help = "The point or spot light's position; L = normalize(position − P). Right-drag in the preview moves it.",
           .default_value = [] { return three(light_defaults().position); }},
     Field{.path = "scene.lights[].direction", .type = FieldType::vec3, .nonzero = true,
           .widget = FieldInterval{-1.0, 1.0},
           .help = "The direction the light travels (not zero); L = −normalize(direction). Right-drag in the "
                   "preview turns it.",
           .default_value = [] { return three(light_defaults().direction); }},
+    Field{.path = "scene.lights[].ambient", .type = FieldType::rgb, .min = 0, .widget = kLightInterval,
+          .symbol = "L_a,i",
+          .help = "La,i: the light's own ambient colour (OpenGL's GL_AMBIENT), >= 0; enters f_att·spot·La,i·ka "
+                  "whichever way the surface faces.",
+          .default_value = [] { return three(light_defaults().ambient); }},
     Field{.path = "scene.lights[].diffuse", .type = FieldType::rgb, .min = 0, .widget = kLightInterval,
           .symbol = "L_d",
           .help = "Ld: the light's diffuse colour (>= 0, may exceed 1); enters f_att·Ld·kd·max(N·L, 0).",
@@ -97,8 +108,21 @@ const std::array kFields{
     Field{.path = "scene.lights[].attenuation.c3", .type = FieldType::number, .min = 0,
           .widget = FieldInterval{0.0, 100.0}, .symbol = "c3", .help = "c3: the quadratic term of f_att, c3·d².",
           .default_value = [] { return one(light_defaults().attenuation.c3); }},
+    Field{.path = "scene.lights[].spot_direction", .type = FieldType::vec3, .nonzero = true,
+          .widget = FieldInterval{-1.0, 1.0}, .symbol = "D",
+          .help = "Spot lights: the cone's axis D (not zero), the direction the light points (GL_SPOT_DIRECTION).",
+          .default_value = [] { return three(light_defaults().spot_direction); }},
+    Field{.path = "scene.lights[].spot_cutoff", .type = FieldType::number, .min = 0, .max = 90, .min_exclusive = true,
+          .also = kSpotCutoffOff, .widget = FieldInterval{1.0, 90.0}, .unit = "degrees",
+          .help = "Spot lights: the cone's half angle in degrees, in (0, 90]; 180 turns the cone off (GL_SPOT_CUTOFF). "
+                  "Outside the cone spot = 0.",
+          .default_value = [] { return one(light_defaults().spot_cutoff); }},
+    Field{.path = "scene.lights[].spot_exponent", .type = FieldType::number, .min = 0, .max = 128,
+          .widget = FieldInterval{0.0, 128.0},
+          .help = "Spot lights: the falloff inside the cone, spot = max(−L·D, 0)^exponent, in [0, 128] (GL_SPOT_EXPONENT).",
+          .default_value = [] { return one(light_defaults().spot_exponent); }},
     Field{.path = "scene.lights[].intensity", .type = FieldType::number, .min = 0,
-          .widget = FieldInterval{0.0, 100.0}, .help = "Multiplies Ld and Ls of this light, >= 0.",
+          .widget = FieldInterval{0.0, 100.0}, .help = "Multiplies La,i, Ld and Ls of this light, >= 0.",
           .default_value = [] { return one(light_defaults().intensity); }},
     Field{.path = "scene.lights[].enabled", .type = FieldType::boolean,
           .help = "Enabled: a disabled light contributes nothing to the sum over lights.",
@@ -168,6 +192,13 @@ const std::array kFields{
           .aliases = {"perspective_correct"},
           .help = "Interpolate with 1/w weights; off: in screen space, showing perspective distortion.",
           .default_value = [] { return one(model_defaults().scene.render.perspective_correct ? 1 : 0); }},
+    Field{.path = "scene.render.attenuation_limit", .type = FieldType::boolean, .aliases = {"attenuation_limit"},
+          .help = "true: f_att = min(1 / (c1 + c2·d + c3·d²), 1); false: OpenGL's uncapped 1 / (c1 + c2·d + c3·d²).",
+          .default_value = [] { return one(model_defaults().scene.render.attenuation_limit ? 1 : 0); }},
+    Field{.path = "scene.render.two_sided", .type = FieldType::boolean, .aliases = {"two_sided"},
+          .help = "Two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE): back faces are drawn and lit with the normal "
+                  "flipped; off, they are culled.",
+          .default_value = [] { return one(model_defaults().scene.render.two_sided ? 1 : 0); }},
 };
 
 // Integral bounds without a fraction ("1000000", not "1e+06").
@@ -214,6 +245,11 @@ const Field& preset_field(std::string_view path) {
 }
 
 std::string field_range_text(const Field& field) {
+    if (field.also) {
+        Field plain = field;
+        plain.also.reset();
+        return field_range_text(plain) + " or " + bound_text(*field.also);
+    }
     const std::string lo = bound_text(field.min), hi = bound_text(field.max);
     if (field.type == FieldType::integer) return "in [" + lo + ", " + hi + "]";
     if (field.min == -kUnbounded && field.max == kUnbounded) return "(finite)";
@@ -224,6 +260,7 @@ std::string field_range_text(const Field& field) {
 }
 
 bool field_accepts(const Field& field, double x) {
+    if (field.also && x == *field.also) return true;
     if (!std::isfinite(x) || x < field.min || x > field.max) return false;
     return !(field.min_exclusive && x == field.min);
 }

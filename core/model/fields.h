@@ -55,6 +55,7 @@ struct Field {
     double max = kUnbounded;    // list: the most elements
     bool min_exclusive = false;  // (min, max] rather than [min, max]
     bool nonzero = false;        // vec3: [0, 0, 0] is not a direction
+    std::optional<double> also{};  // number: one more value accepted outside [min, max] (a spot's 180)
     std::span<const std::string_view> choices{};   // enumeration
     std::span<const ShapeMinimum> shape_minimums{};  // integer: a larger minimum for some shapes
     std::optional<FieldInterval> widget{};  // the editor's widget range, inside [min, max]; none: no widget
@@ -75,7 +76,7 @@ const Field& preset_field(std::string_view path);
 const Field* find_preset_field(std::string_view path);
 
 // The range as the loader's messages say it: "in [0,1]", ">= 0",
-// "in (0, 1000000]", "in [1, 8192]", "(finite)".
+// "in (0, 1000000]", "in [1, 8192]", "(finite)", "in (0, 90] or 180".
 std::string field_range_text(const Field& field);
 
 // True when `x` lies in the field's range (each channel, for rgb and vec3).

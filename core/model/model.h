@@ -23,11 +23,13 @@ struct Material {
     Color kd{0.75164, 0.60648, 0.22648};     // diffuse reflection, each channel in [0,1]
     Color ks{0.628281, 0.555802, 0.366065};  // specular reflection, each channel in [0,1]
     double shininess = 51.2;                 // the specular exponent n, > 0
+    Color emission{0, 0, 0};                 // k_e, added unattenuated (GL_EMISSION), each channel >= 0
 
     bool operator==(const Material&) const = default;
 };
 
-// f_att = min(1 / (c1 + c2 d + c3 d^2), 1) for a point light at distance d.
+// f_att = min(1 / (c1 + c2 d + c3 d^2), 1) for a point or spot light at distance d
+// (without the cap when scene.render.attenuation_limit is false).
 struct Attenuation {
     double c1 = 1.0;  // constant term, >= 0
     double c2 = 0.0;  // linear term, >= 0
@@ -36,16 +38,23 @@ struct Attenuation {
     bool operator==(const Attenuation&) const = default;
 };
 
-enum class LightType { point, directional };
+enum class LightType { point, directional, spot };
+
+// A spot light's cone: spot_cutoff = 180 turns it off (OpenGL's GL_SPOT_CUTOFF).
+inline constexpr double kSpotCutoffOff = 180.0;
 
 struct Light {
     LightType type = LightType::point;
-    Vec3 position{3, 3, 4};      // point lights: where the light is
+    Vec3 position{3, 3, 4};      // point and spot lights: where the light is
     Vec3 direction{1, -1, -1};   // directional lights: where the light travels (L = -direction)
+    Color ambient{0, 0, 0};      // L_a,i: the light's own ambient, each channel >= 0 (GL_AMBIENT)
     Color diffuse{1, 1, 1};      // L_d, each channel >= 0 (may exceed 1)
     Color specular{1, 1, 1};     // L_s, each channel >= 0 (may exceed 1)
-    Attenuation attenuation{};   // point lights only; directional lights have f_att = 1
-    double intensity = 1.0;      // multiplies L_d and L_s, >= 0
+    Attenuation attenuation{};   // point and spot lights; directional lights have f_att = 1
+    Vec3 spot_direction{0, 0, -1};  // spot lights: the cone's axis D (GL_SPOT_DIRECTION), not zero
+    double spot_cutoff = kSpotCutoffOff;  // spot lights: the cone's half angle, degrees, in (0, 90] or 180
+    double spot_exponent = 0.0;  // spot lights: the falloff max(-L.D, 0)^exponent, in [0, 128]
+    double intensity = 1.0;      // multiplies L_a,i, L_d and L_s, >= 0
     bool enabled = true;         // a disabled light contributes nothing
 
     bool operator==(const Light&) const = default;
@@ -88,6 +97,8 @@ struct RenderSettings {
     Viewer viewer = Viewer::local;
     Overflow overflow = Overflow::clamp;
     bool perspective_correct = true;
+    bool attenuation_limit = true;  // f_att capped at 1 (docs/model.md); false: OpenGL's uncapped 1 / (...)
+    bool two_sided = false;         // GL_LIGHT_MODEL_TWO_SIDE: back faces lit with the normal flipped
 
     bool operator==(const RenderSettings&) const = default;
 };

@@ -16,7 +16,7 @@ struct FlatShading {
     static constexpr bool kBatched = false;
     std::vector<glm::vec3> face_radiance;  // per triangle of the mesh
 
-    void begin_frame(const Mesh& mesh) { face_radiance.resize(mesh.triangle_count()); }
+    void begin_frame(const ShadingContext&, const Mesh& mesh) { face_radiance.resize(mesh.triangle_count()); }
     void vertex(const ShadingContext&, const Mesh&, std::size_t, std::size_t) {}
 
     // The faces are lit in batches, as Phong shading lights its pixels.
@@ -24,13 +24,14 @@ struct FlatShading {
         ShadingBatch faces;
         std::uint32_t face_of[ShadingBatch::kCapacity];  // the triangle of each point of `faces`
     };
-    void primitive(const ShadingContext& ctx, const Mesh& mesh, std::uint32_t t, Primitives& p) {
+    void primitive(const ShadingContext& ctx, const Mesh& mesh, std::uint32_t t, bool back, Primitives& p) {
         const std::uint32_t* index = &mesh.indices[3 * t];
         const glm::vec3 &a = mesh.positions[index[0]], &b = mesh.positions[index[1]], &c = mesh.positions[index[2]];
         // The face normal (B - A) x (C - A); a degenerate face takes its first vertex's normal.
         const glm::vec3 face_normal = normalize_or(glm::cross(b - a, c - a), mesh.normals[index[0]]);
         p.face_of[p.faces.count] = t;
-        p.faces.push((a + b + c) / 3.0f, face_normal);
+        // Two-sided lighting: a back face is lit with its normal flipped (docs/model.md).
+        p.faces.push((a + b + c) / 3.0f, back ? -face_normal : face_normal);
         if (p.faces.count == ShadingBatch::kCapacity) end_primitives(ctx, p);
     }
     void end_primitives(const ShadingContext& ctx, Primitives& p) {

@@ -12,11 +12,11 @@ struct PhongShading {
     static constexpr bool kNormal = true;
     static constexpr bool kBatched = true;  // the equation per pixel, in ShadingBatch batches
 
-    void begin_frame(const Mesh&) {}
+    void begin_frame(const ShadingContext&, const Mesh&) {}
     void vertex(const ShadingContext&, const Mesh&, std::size_t, std::size_t) {}
 
     using Primitives = NoPrimitives;
-    void primitive(const ShadingContext&, const Mesh&, std::uint32_t, Primitives&) {}
+    void primitive(const ShadingContext&, const Mesh&, std::uint32_t, bool, Primitives&) {}
     void end_primitives(const ShadingContext&, Primitives&) {}
 
     // Varyings 0..2: the position P; 3..5: the normal N; both times 1/w when
@@ -25,6 +25,11 @@ struct PhongShading {
         attribute_planes(t, mesh, mesh.positions, perspective, 0, v);
         attribute_planes(t, mesh, mesh.normals, perspective, 3, v);
         v.fallback_normal = mesh.normals[mesh.indices[3 * t.source]];
+        // Two-sided lighting: a back face is lit with its normal flipped (docs/model.md).
+        if (t.back) {
+            for (int c = 3; c < 6; ++c) v.base[c] = -v.base[c], v.d1[c] = -v.d1[c], v.d2[c] = -v.d2[c];
+            v.fallback_normal = -v.fallback_normal;
+        }
     }
     // P divided by the pixel's 1/w; N as it is: its scale does not matter, the batch
     // renormalises it.

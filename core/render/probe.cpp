@@ -40,7 +40,7 @@ PixelProbe probe_pixel(const Material& material, const Scene& scene, const Mesh&
         const glm::vec4 clip[3] = {projection.to_clip(mesh.positions[index[0]]), projection.to_clip(mesh.positions[index[1]]),
                                    projection.to_clip(mesh.positions[index[2]])};
         screen.clear();
-        setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, screen);
+        setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, screen, scene.render.two_sided);
         for (const ScreenTriangle& s : screen) {
             if (x < s.x_min || x > s.x_max || y < s.y_min || y > s.y_max) continue;
             rasterize(s, y, y + 1, [&](const Coverage& c) {
@@ -71,6 +71,7 @@ PixelProbe probe_pixel(const Material& material, const Scene& scene, const Mesh&
     const ShadingContext ctx = prepare_shading(material, scene);
     const std::vector<std::size_t> light_index = enabled_lights(scene);
     probe.ambient = ctx.ambient;
+    probe.emission = ctx.emission;
 
     if (probe.shading == Shading::flat) {
         // One evaluation at the centroid with the face normal.
@@ -81,9 +82,12 @@ PixelProbe probe_pixel(const Material& material, const Scene& scene, const Mesh&
         const glm::vec3 n = bary.x * mesh.normals[vertex[0]] + bary.y * mesh.normals[vertex[1]] + bary.z * mesh.normals[vertex[2]];
         probe.normal = normalize_or(n, mesh.normals[vertex[0]]);
     }
+    // Two-sided lighting lights a back face with the normal flipped (docs/model.md).
+    const float facing = t.back ? -1.0f : 1.0f;
+    probe.normal *= facing;
     probe.view = view_direction(ctx, probe.position);
 
-    probe.radiance = ctx.ambient;
+    probe.radiance = ctx.ambient + ctx.emission;
     for (std::size_t i = 0; i < ctx.lights.size(); ++i) {
         LightContribution contribution;
         contribution.light = light_index[i];
@@ -91,16 +95,18 @@ PixelProbe probe_pixel(const Material& material, const Scene& scene, const Mesh&
         if (probe.shading == Shading::gouraud) {
             // Gouraud: the equation at each vertex, interpolated across the polygon.
             for (int k = 0; k < 3; ++k) {
-                const glm::vec3 p = mesh.positions[vertex[k]], n = mesh.normals[vertex[k]];
+                const glm::vec3 p = mesh.positions[vertex[k]], n = facing * mesh.normals[vertex[k]];
                 const LightTerms at_vertex = light_terms(ctx, ctx.lights[i], p, n, view_direction(ctx, p));
+                contribution.ambient += bary[k] * at_vertex.ambient;
                 contribution.diffuse += bary[k] * at_vertex.diffuse;
                 contribution.specular += bary[k] * at_vertex.specular;
             }
         } else {
+            contribution.ambient = contribution.terms.ambient;
             contribution.diffuse = contribution.terms.diffuse;
             contribution.specular = contribution.terms.specular;
         }
-        probe.radiance += contribution.diffuse + contribution.specular;
+        probe.radiance += contribution.ambient + contribution.diffuse + contribution.specular;
         probe.lights.push_back(contribution);
     }
     return probe;

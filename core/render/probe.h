@@ -26,6 +26,7 @@ struct LightContribution {
     // What this light adds to the displayed radiance. Phong and flat shading:
     // terms.diffuse and terms.specular. Gouraud: the vertex values
     // interpolated across the triangle, as the renderer does.
+    glm::vec3 ambient{0.0f};   // the light's own f_att spot La,i ka, as diffuse below
     glm::vec3 diffuse{0.0f};
     glm::vec3 specular{0.0f};
 };
@@ -40,8 +41,9 @@ struct PixelProbe {
     glm::vec3 view{0.0f};           // V, unit, from P to the viewer
     glm::vec3 barycentric{0.0f};    // within the source triangle
     glm::vec3 ambient{0.0f};        // La ka
+    glm::vec3 emission{0.0f};       // ke
     std::vector<LightContribution> lights;  // enabled lights only, in scene order
-    glm::vec3 radiance{0.0f};       // ambient + sum of diffuse + specular: the pixel before overflow
+    glm::vec3 radiance{0.0f};       // ke + ambient + sum of the lights' terms: the pixel before overflow
 };
 
 // Probes pixel (x, y) of the image render(material, scene, mesh) produces at

@@ -47,14 +47,17 @@ void snap(const glm::vec4& c, int width, int height, std::int64_t& sx, std::int6
 }
 
 // Appends the screen triangle of snapped vertices v[0], v[1], v[2] (counter-clockwise
-// with y up) unless it faces away or its bounding box holds no pixel centre.
+// with y up) unless it faces away (and is not two-sided) or its bounding box holds no
+// pixel centre.
 [[gnu::always_inline]] inline void emit_triangle(const std::int64_t* sx, const std::int64_t* sy, const float* inv_w, const glm::vec3* bary,
-                   const int (&vertex)[3], std::uint32_t source, int width, int height, std::vector<ScreenTriangle>& out) {
+                   const int (&vertex)[3], std::uint32_t source, int width, int height, std::vector<ScreenTriangle>& out,
+                   bool two_sided) {
     int v[3] = {vertex[0], vertex[1], vertex[2]};
     const std::int64_t edge = (sx[v[1]] - sx[v[0]]) * (sy[v[2]] - sy[v[0]]) - (sy[v[1]] - sy[v[0]]) * (sx[v[2]] - sx[v[0]]);
     // Counter-clockwise with y up is negative with y down; positive faces away.
-    if (edge >= 0) return;
-    std::swap(v[1], v[2]);  // the rasterizer wants a positive area
+    const bool back = edge > 0;
+    if (edge == 0 || (back && !two_sided)) return;
+    if (!back) std::swap(v[1], v[2]);  // the rasterizer wants a positive area
     const std::int64_t min_x = std::min({sx[v[0]], sx[v[1]], sx[v[2]]}), max_x = std::max({sx[v[0]], sx[v[1]], sx[v[2]]});
     const std::int64_t min_y = std::min({sy[v[0]], sy[v[1]], sy[v[2]]}), max_y = std::max({sy[v[0]], sy[v[1]], sy[v[2]]});
     // The pixels whose centres (x + 1/2, y + 1/2) can lie inside.
@@ -73,6 +76,7 @@ void snap(const glm::vec4& c, int width, int height, std::int64_t& sx, std::int6
     }
     t.source = source;
     t.x_min = x_min, t.y_min = y_min, t.x_max = x_max, t.y_max = y_max;
+    t.back = back;
 }
 
 const glm::vec3 kCorners[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -91,15 +95,15 @@ ScreenVertex project_vertex(const glm::vec4& clip, int width, int height) {
 }
 
 void setup_projected_triangle(const ScreenVertex vertex[3], std::uint32_t source, int width, int height,
-                              std::vector<ScreenTriangle>& out) {
+                              std::vector<ScreenTriangle>& out, bool two_sided) {
     const std::int64_t sx[3] = {vertex[0].x, vertex[1].x, vertex[2].x};
     const std::int64_t sy[3] = {vertex[0].y, vertex[1].y, vertex[2].y};
     const float inv_w[3] = {vertex[0].inv_w, vertex[1].inv_w, vertex[2].inv_w};
-    emit_triangle(sx, sy, inv_w, kCorners, {0, 1, 2}, source, width, height, out);
+    emit_triangle(sx, sy, inv_w, kCorners, {0, 1, 2}, source, width, height, out, two_sided);
 }
 
 void setup_triangle(const glm::vec4 clip[3], std::uint32_t source, int width, int height,
-                    std::vector<ScreenTriangle>& out) {
+                    std::vector<ScreenTriangle>& out, bool two_sided) {
     const float guard = guard_band(width, height);
     ClipVertex buffer_a[12], buffer_b[12];
     for (int i = 0; i < 3; ++i) buffer_a[i] = {clip[i], kCorners[i]};
@@ -126,7 +130,7 @@ void setup_triangle(const glm::vec4 clip[3], std::uint32_t source, int width, in
         bary[i] = polygon[i].bary;
     }
     // Fan-triangulate the clipped polygon.
-    for (int i = 1; i + 1 < count; ++i) emit_triangle(sx, sy, inv_w, bary, {0, i, i + 1}, source, width, height, out);
+    for (int i = 1; i + 1 < count; ++i) emit_triangle(sx, sy, inv_w, bary, {0, i, i + 1}, source, width, height, out, two_sided);
 }
 
 }  // namespace shadelab

@@ -32,13 +32,15 @@ struct ScreenTriangle {
     glm::vec3 source_bary[3];  // barycentric coordinates within the source triangle
     std::uint32_t source;      // index of the source triangle in the mesh
     int x_min, y_min, x_max, y_max;  // pixel bounding box, inclusive, inside the viewport
+    bool back = false;         // the source triangle faces away (kept only when two-sided)
 };
 
 // Clips the triangle (clip-space vertices, counter-clockwise when front-facing)
-// to the near plane and a guard band, culls it if it faces away, and appends
-// the resulting screen triangles (none, one or a small fan) to `out`.
+// to the near plane and a guard band, culls it if it faces away (unless two_sided:
+// then it is kept, marked `back`), and appends the resulting screen triangles (none,
+// one or a small fan) to `out`.
 void setup_triangle(const glm::vec4 clip[3], std::uint32_t source, int width, int height,
-                    std::vector<ScreenTriangle>& out);
+                    std::vector<ScreenTriangle>& out, bool two_sided = false);
 
 // A vertex projected to pixels and snapped exactly as setup_triangle does it,
 // when it needs no clipping (in front of the near plane, inside the guard band).
@@ -58,7 +60,7 @@ ScreenVertex project_vertex(const glm::vec4& clip, int width, int height);
 // setup_triangle for a triangle whose three vertices are all `projected`: the same
 // screen triangle, or none if it faces away or covers no pixel centre.
 void setup_projected_triangle(const ScreenVertex vertex[3], std::uint32_t source, int width, int height,
-                              std::vector<ScreenTriangle>& out);
+                              std::vector<ScreenTriangle>& out, bool two_sided = false);
 
 // One row's run of covered pixel centres: pixels x .. x + count - 1 of row y, and
 // the planes the triangle interpolates along it. The screen-space barycentrics l1,

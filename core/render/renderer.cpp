@@ -72,7 +72,7 @@ void Renderer::render_with(Model& model, const Mesh& mesh, const RenderSettings&
     const std::size_t vertex_count = mesh.positions.size();
     const std::size_t triangle_count = mesh.triangle_count();
     const std::size_t workers = scratch_.size();
-    model.begin_frame(mesh);
+    model.begin_frame(ctx_, mesh);
 
     // Vertex stage: each vertex projected and snapped to pixels once, and the model's
     // work at the vertices (Gouraud: the equation).
@@ -104,14 +104,14 @@ void Renderer::render_with(Model& model, const Mesh& mesh, const RenderSettings&
             const ScreenVertex screen[3] = {screen_[index[0]], screen_[index[1]], screen_[index[2]]};
             const std::size_t before = out.size();
             if (screen[0].projected && screen[1].projected && screen[2].projected) {
-                setup_projected_triangle(screen, static_cast<std::uint32_t>(t), width, height, out);
+                setup_projected_triangle(screen, static_cast<std::uint32_t>(t), width, height, out, settings.two_sided);
             } else {
                 // The few triangles the clipper needs: their clip-space vertices again.
                 const glm::vec4 clip[3] = {projection.to_clip(mesh.positions[index[0]]), projection.to_clip(mesh.positions[index[1]]),
                                            projection.to_clip(mesh.positions[index[2]])};
-                setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, out);
+                setup_triangle(clip, static_cast<std::uint32_t>(t), width, height, out, settings.two_sided);
             }
-            if (out.size() != before) model.primitive(ctx_, mesh, static_cast<std::uint32_t>(t), primitives);
+            if (out.size() != before) model.primitive(ctx_, mesh, static_cast<std::uint32_t>(t), out[before].back, primitives);
         }
         model.end_primitives(ctx_, primitives);
         std::vector<std::vector<const ScreenTriangle*>>& bins = chunks_[chunk].bins;

@@ -7,11 +7,12 @@
 //                by Varyings::fallback_normal where the interpolated normals cancel out
 //   kBatched     true when fragment() fills a ShadingBatch (the equation per pixel,
 //                evaluated by illuminate_batch), false when it gives the radiance itself
-//   begin_frame(mesh)                           sizes its per-frame buffers
+//   begin_frame(ctx, mesh)                      sizes its per-frame buffers
 //   vertex(ctx, mesh, begin, end)               the vertex stage's work on vertices [begin, end)
-//   Primitives, primitive(ctx, mesh, t, p), end_primitives(ctx, p)
+//   Primitives, primitive(ctx, mesh, t, back, p), end_primitives(ctx, p)
 //                                               the primitive stage's work on each triangle t that
-//                                               survives clipping and culling, with per-chunk state p
+//                                               survives clipping and culling (back: it faces away,
+//                                               kept by two-sided lighting), with per-chunk state p
 //   varyings(triangle, mesh, perspective, v)    the planes a screen triangle interpolates
 //   fragment(band, k, perspective[, batch, at]) the shading pass at visible pixel k of a band
 //

@@ -36,7 +36,7 @@ struct ShadingBatch {
     glm::vec3 radiance(int i) const { return {r[i], g[i], b[i]}; }
 };
 
-// I = La ka + sum of f_att [ Ld kd max(N.L, 0) + Ls ks spec ] at each point of the batch.
+// I = ke + La ka + sum of f_att spot [ La,i ka + Ld kd max(N.L, 0) + Ls ks spec ] at each point of the batch.
 void illuminate_batch(const ShadingContext& ctx, ShadingBatch& batch);
 
 }  // namespace shadelab

@@ -108,14 +108,14 @@ TEST_F(PresetCli, ValidatePrintsOneLinePerBadFileAndExitsTwo) {
 TEST_F(PresetCli, ValidatePrintsALinePerProblemNotOnlyTheFirst) {
     const auto bad = dir.write("many.json", R"({"shadelab": 1,
         "material": {"ka": [2, 0, 0], "shininess": -1},
-        "scene": {"lights": [{"type": "spot"}, {"type": "point", "diffuse": [1, 1, -1]}],
+        "scene": {"lights": [{"type": "area"}, {"type": "point", "diffuse": [1, 1, -1]}],
                   "render": {"width": 0, "shading": "toon"}}})");
     const CommandResult r = run_shadelab({"preset", "validate", bad});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
     EXPECT_EQ(r.err, bad + ": material.ka[0]: expected a number in [0,1], got 2\n" +
                          bad + ": material.shininess: expected a number in (0, 1000000], got -1\n" +
-                         bad + ": scene.lights[0].type: expected one of \"point\", \"directional\", got \"spot\"\n" +
+                         bad + ": scene.lights[0].type: expected one of \"point\", \"directional\", \"spot\", got \"area\"\n" +
                          bad + ": scene.lights[1].diffuse[2]: expected a number >= 0, got -1\n" +
                          bad + ": scene.render.width: expected an integer in [1, 8192], got 0\n" +
                          bad + ": scene.render.shading: expected one of \"flat\", \"gouraud\", \"phong\", got \"toon\"\n" +

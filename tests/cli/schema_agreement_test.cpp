@@ -176,7 +176,16 @@ TEST(Schema, EveryTableFieldAgreesWithTheSchema) {
             case FieldType::number:
                 ASSERT_NE(type, nullptr);
                 EXPECT_EQ(*type, "number");
-                expect_range(schema, node, f, path);
+                if (f.also) {
+                    // A range and one more value: "anyOf": [range, {"const": also}].
+                    const Json* any = member(schema, node, "anyOf");
+                    ASSERT_NE(any, nullptr);
+                    ASSERT_EQ(any->size(), 2u);
+                    expect_range(schema, (*any)[0], f, path);
+                    EXPECT_EQ((*any)[1]["const"].get<double>(), *f.also);
+                } else {
+                    expect_range(schema, node, f, path);
+                }
                 break;
             case FieldType::integer:
                 ASSERT_NE(type, nullptr);

@@ -86,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadOverride{{"scene.lights[0].colour=[1,1,1]"}, "gold.json: --set scene.lights[0].colour: no such field in the preset format"},
         BadOverride{{"material.kd.x=1"}, "gold.json: --set material.kd.x: material.kd is an array of 3, not an object"},
         BadOverride{{"material[0]=1"}, "gold.json: --set material[0]: material is an object, not an array"},
-        BadOverride{{"scene.lights[1].type=spot"}, R"(gold.json: --set scene.lights[1].type: expected one of "point", "directional", got "spot")"},
+        BadOverride{{"scene.lights[1].type=area"}, R"(gold.json: --set scene.lights[1].type: expected one of "point", "directional", "spot", got "area")"},
         BadOverride{{"shadelab=2"}, "gold.json: --set shadelab: format version 2 is newer than this Shadelab reads (1); update Shadelab to open it"}));
 
 struct BadSyntax {

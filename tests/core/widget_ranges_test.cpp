@@ -53,6 +53,9 @@ Json::json_pointer pointer_of(const std::string& path) {
 Json round_trip(const std::string& path, const std::string& value, const MeshShape* shape) {
     PresetEdits edits;
     if (shape) edits.overrides.push_back(make_override("scene.mesh.shape", std::string(enum_name(*shape)), "--set"));
+    // A spot light's cone is saved only on a spot light.
+    if (path.find(".spot_") != std::string::npos)
+        edits.overrides.push_back(make_override(path.substr(0, path.find(".spot_")) + ".type", "spot", "--set"));
     edits.overrides.push_back(make_override(path, value, "--set"));
     const Preset edited = parse_preset(R"({"shadelab": 1, "material": {}, "scene": {}})", "widget.json", edits);
     const std::string saved = format_preset(edited);
@@ -73,6 +76,14 @@ void expect_end_round_trips(const Field& field, double end, const MeshShape* sha
         ADD_FAILURE() << "the loader refuses what the widget can produce: " << e.what();
         return;
     }
+    // The OpenGL fields are saved only where they differ from their defaults (docs/presets.md).
+    if (!saved.contains(pointer_of(path))) {
+        const FieldValue d = field.default_value();
+        EXPECT_TRUE(field.type == FieldType::rgb && end == d.numbers[0] && d.numbers[0] == d.numbers[1] &&
+                    d.numbers[1] == d.numbers[2])
+            << "left out of the saved file, but not its default";
+        return;
+    }
     EXPECT_EQ(saved.at(pointer_of(path)), Json::parse(value));
 }
 
@@ -90,9 +101,10 @@ TEST(WidgetRanges, EveryWidgetEndMakesAPresetTheLoaderAccepts) {
             if (!per_shape) break;
         }
     }
-    // ka, kd, ks, n, La, and per light position, direction, Ld, Ls, c1..c3, intensity,
-    // eye, target, fov, width, height, background: 19 widgets; stacks, slices on 4 shapes.
-    EXPECT_EQ(ends, 2 * 19 + 2 * 2 * 4);
+    // ka, kd, ks, n, ke, La, and per light position, direction, La,i, Ld, Ls, c1..c3,
+    // spot direction, cutoff and exponent, intensity, eye, target, fov, width, height,
+    // background: 24 widgets; stacks, slices on 4 shapes.
+    EXPECT_EQ(ends, 2 * 24 + 2 * 2 * 4);
 }
 
 // The values the issue named: the loader and the schema need 3 torus segments
