@@ -66,3 +66,17 @@ add_test(NAME ArchitectureIncludes
 
 # The installation: install, relocate, man pages, completion, package (docs/install.md).
 add_subdirectory(install)
+
+# Shadelab's OpenGL terms against Mesa's OSMesa (fixed function and GLSL): docs/model.md.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(SHADELAB_TEST_OSMESA QUIET IMPORTED_TARGET osmesa)
+endif()
+if(SHADELAB_TEST_OSMESA_FOUND)
+  file(GLOB SHADELAB_OPENGL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/opengl/*.cpp)
+  add_executable(opengl_tests ${SHADELAB_OPENGL_TESTS})
+  target_link_libraries(opengl_tests PRIVATE shadelab_core PkgConfig::SHADELAB_TEST_OSMESA GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(opengl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+else()
+  message(STATUS "OSMesa not found: tests/opengl is not built (make test installs libosmesa6-dev)")
+endif()

@@ -1,5 +1,8 @@
 // Each term of docs/model.md's equation against values worked out by hand.
 #include "core/shading/illumination.h"
+#include "core/shading/illumination_batch.h"
+
+#include <glm/trigonometric.hpp>
 
 #include <gtest/gtest.h>
 
@@ -172,6 +175,100 @@ TEST(Illumination, PointLightAtTheShadedPointIsFinite) {
     scene.lights.push_back(light);
     const glm::vec3 i = illuminate(prepare_shading(m, scene), glm::vec3(0), glm::vec3(0, 0, 1));
     EXPECT_TRUE(std::isfinite(i.r) && std::isfinite(i.g) && std::isfinite(i.b));
+}
+
+}  // namespace
+}  // namespace shadelab
+
+// OpenGL's terms (docs/model.md, "OpenGL's lighting model"), against hand values.
+namespace shadelab {
+namespace {
+
+TEST(OpenGLTerms, AttenuationWithAndWithoutTheCap) {
+    // c1 + c2 d + c3 d^2 = 0.25 + 0.5 + 0.25 = 1 at d = 1; 0.25 at d = 0; 4.25 at d = 2... with c3 = 0.25: 0.25 + 1 + 1 = 2.25.
+    EXPECT_FLOAT_EQ(attenuation(0.25f, 0.5f, 0.25f, 0.0f, true), 1.0f);
+    EXPECT_FLOAT_EQ(attenuation(0.25f, 0.5f, 0.25f, 0.0f, false), 4.0f);
+    EXPECT_FLOAT_EQ(attenuation(0.25f, 0.5f, 0.25f, 2.0f, true), 1.0f / 2.25f);
+    EXPECT_FLOAT_EQ(attenuation(0.25f, 0.5f, 0.25f, 2.0f, false), 1.0f / 2.25f);
+    EXPECT_FLOAT_EQ(attenuation(0.0f, 0.0f, 0.0f, 3.0f, false), 1.0f);  // a zero denominator gives 1
+}
+
+TEST(OpenGLTerms, SpotFactorInsideAndOutsideTheCone) {
+    const glm::vec3 axis(0, -1, 0);
+    // L points up to a light straight above: -L.D = 1.
+    EXPECT_FLOAT_EQ(spot_factor({0, 1, 0}, axis, std::cos(glm::radians(30.0f)), 8.0f), 1.0f);
+    // 20 degrees off the axis: cos(20)^8, inside a 30 degree cone, outside a 15 degree one.
+    const glm::vec3 l(std::sin(glm::radians(20.0f)), std::cos(glm::radians(20.0f)), 0);
+    EXPECT_NEAR(spot_factor(l, axis, std::cos(glm::radians(30.0f)), 8.0f), std::pow(0.9396926f, 8.0f), 1e-5f);
+    EXPECT_EQ(spot_factor(l, axis, std::cos(glm::radians(15.0f)), 8.0f), 0.0f);
+}
+
+TEST(OpenGLTerms, EmissionAndALightsAmbientAddToTheSum) {
+    Material m;
+    m.ka = {0.5, 0.5, 0.5};
+    m.emission = {0.1, 0.2, 0.3};
+    Scene s;
+    s.ambient = {0, 0, 0};
+    Light l;
+    l.type = LightType::spot;
+    l.position = {0, 2, 0};
+    l.spot_direction = {0, -1, 0};
+    l.spot_cutoff = 45;
+    l.ambient = {0.4, 0.4, 0.4};
+    l.diffuse = l.specular = {0, 0, 0};
+    l.attenuation = {2, 0, 0};  // f_att = 1/2
+    s.lights = {l};
+    const ShadingContext ctx = prepare_shading(m, s);
+    // Below the light: ke + f_att spot La,i ka = (0.1, 0.2, 0.3) + 0.5 * 1 * 0.2.
+    const glm::vec3 below = illuminate(ctx, {0, 0, 0}, {0, 0, 1});
+    EXPECT_NEAR(below.r, 0.2f, 1e-6f);
+    EXPECT_NEAR(below.b, 0.4f, 1e-6f);
+    // Outside the cone the light's ambient is gone; emission stays.
+    const glm::vec3 outside = illuminate(ctx, {5, 0, 0}, {0, 0, 1});
+    EXPECT_NEAR(outside.g, 0.2f, 1e-6f);
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// The batch's spot and ambient loop is the scalar equation's (docs/model.md).
+TEST(OpenGLTerms, BatchAgreesWithTheScalarEquationForSpotLights) {
+    Material m;
+    m.emission = {0.05, 0.1, 0.0};
+    Scene s;
+    s.render.attenuation_limit = false;
+    Light spot;
+    spot.type = LightType::spot;
+    spot.position = {0.5, 2, 2};
+    spot.spot_direction = {-0.2, -1, -1};
+    spot.spot_cutoff = 12;  // narrower than the unit sphere seen from the light
+    spot.spot_exponent = 12;
+    spot.ambient = {0.2, 0.1, 0.3};
+    spot.attenuation = {0.2, 0.1, 0.05};
+    Light sun;
+    sun.type = LightType::directional;
+    sun.ambient = {0.1, 0.1, 0.1};
+    s.lights = {spot, sun};
+    const ShadingContext ctx = prepare_shading(m, s);
+    ShadingBatch batch;
+    for (int i = 0; i < 200; ++i) {
+        const float t = 0.0314159f * float(i), u = 0.0271f * float(i);
+        const glm::vec3 p(std::sin(t) * std::cos(u), std::cos(t), std::sin(t) * std::sin(u));
+        batch.push(p, p);
+    }
+    illuminate_batch(ctx, batch);
+    int inside = 0;
+    for (int i = 0; i < batch.count; ++i) {
+        const glm::vec3 p(batch.px[i], batch.py[i], batch.pz[i]);
+        const glm::vec3 expected = illuminate(ctx, p, p);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(batch.radiance(i)[c], expected[c], 2e-5f * (1.0f + expected[c])) << i;
+        inside += light_terms(ctx, ctx.lights[0], p, p, view_direction(ctx, p)).spot > 0.0f;
+    }
+    EXPECT_GT(inside, 10);
+    EXPECT_LT(inside, 190);
 }
 
 }  // namespace
