@@ -66,7 +66,7 @@ void inspector_panel(const std::optional<PixelProbe>& probe, const Scene& scene,
     for (const LightContribution& c : probe->lights) {
         const Light& light = scene.lights[c.light];
         char title[48];
-        std::snprintf(title, sizeof title, "Light %zu (%s)", c.light + 1, light.type == LightType::point ? "point" : "directional");
+        std::snprintf(title, sizeof title, "Light %zu (%s)", c.light + 1, std::string(enum_name(light.type)).c_str());
         ImGui::PushID(int(c.light));
         if (ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen) && ImGui::BeginTable("light", 2, flags)) {
             ImGui::TableSetupColumn("term", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFontSize() * 5.5f);
@@ -76,7 +76,8 @@ void inspector_panel(const std::optional<PixelProbe>& probe, const Scene& scene,
             vec_row(blinn ? "H" : "R", blinn ? "Halfway vector H = (L+V)/|L+V|." : "Reflection R = 2(N·L)N − L.", t.r_or_h);
             row("N·L", "cos θ between N and L (no light where <= 0).", "%.4f", t.n_dot_l);
             row(blinn ? "N·H" : "R·V", "The specular cosine, raised to n.", "%.4f", t.spec_cos);
-            if (light.type == LightType::point) row("d", "Distance from P to the light.", "%.4f", t.distance);
+            if (light.type != LightType::directional) row("d", "Distance from P to the light.", "%.4f", t.distance);
+            if (light.type == LightType::spot) row("spot", "The spot factor max(−L·D, 0)^e inside the cone, 0 outside.", "%.4f", t.spot);
             row("f_att", "min(1/(c1 + c2·d + c3·d²), 1).", "%.4f", t.f_att);
             colour_row("diffuse", "f_att·Ld·kd·max(N·L, 0)", c.diffuse);
             colour_row("specular", blinn ? "f_att·Ls·ks·max(N·H, 0)^n" : "f_att·Ls·ks·max(R·V, 0)^n", c.specular);

@@ -77,16 +77,31 @@ void light_list(PanelContext& ctx, Scene& scene, LightsPanelState& state) {
 
 void light_editor(PanelContext& ctx, Light& light) {
     enum_combo(ctx, "type", light.type, preset_field("scene.lights[].type"));
-    if (light.type == LightType::point) {
+    const bool positional = light.type != LightType::directional;
+    if (positional) {
         vector_field(ctx, "position", light.position, preset_field("scene.lights[].position"));
     } else {
         vector_field(ctx, "direction", light.direction, preset_field("scene.lights[].direction"));
     }
+    color_field(ctx, "La,i", light.ambient, preset_field("scene.lights[].ambient"));
     color_field(ctx, "Ld", light.diffuse, preset_field("scene.lights[].diffuse"));
     color_field(ctx, "Ls", light.specular, preset_field("scene.lights[].specular"));
     number_field(ctx, "intensity", light.intensity, preset_field("scene.lights[].intensity"), "%.3f", 0.01f);
 
-    if (light.type != LightType::point) return;
+    if (light.type == LightType::spot) {
+        section("Spot  spot = max(−L·D, 0)^e inside the cone");
+        vector_field(ctx, "D", light.spot_direction, preset_field("scene.lights[].spot_direction"));
+        bool cone = light.spot_cutoff != kSpotCutoffOff;
+        if (ImGui::Checkbox("cone", &cone)) {
+            light.spot_cutoff = cone ? 45.0 : kSpotCutoffOff;  // 180: no cone, as OpenGL's GL_SPOT_CUTOFF
+            ctx.edited("spot cone");
+        }
+        // The widget offers (0, 90]; 180 is the checkbox's.
+        if (cone) number_field(ctx, "cutoff", light.spot_cutoff, preset_field("scene.lights[].spot_cutoff"), "%.1f", 0.5f);
+        number_field(ctx, "e", light.spot_exponent, preset_field("scene.lights[].spot_exponent"), "%.1f", 0.5f);
+    }
+
+    if (!positional) return;
     section("Attenuation  f_att = min(1 / (c1 + c2·d + c3·d²), 1)");
     Attenuation& a = light.attenuation;
     number_field(ctx, "c1", a.c1, preset_field("scene.lights[].attenuation.c1"), "%.3f", 0.01f);

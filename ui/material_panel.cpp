@@ -1,4 +1,4 @@
-// Material: the seed's material properties ka, kd, ks and n.
+// Material: the seed's material properties ka, kd, ks and n, and OpenGL's emission ke.
 #include "ui/panels.h"
 
 #include <cmath>
@@ -11,6 +11,7 @@ void material_panel(PanelContext& ctx, Material& material, SpecularModel specula
     color_field(ctx, "ka", material.ka, preset_field("material.ka"));
     color_field(ctx, "kd", material.kd, preset_field("material.kd"));
     color_field(ctx, "ks", material.ks, preset_field("material.ks"));
+    color_field(ctx, "ke", material.emission, preset_field("material.emission"));
 
     section("Shininess");
     log_slider(ctx, "n", material.shininess, preset_field("material.shininess"));

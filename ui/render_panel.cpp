@@ -40,6 +40,8 @@ void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
     enum_combo(ctx, "viewer", render.viewer, preset_field("scene.render.viewer"));
     enum_combo(ctx, "overflow", render.overflow, preset_field("scene.render.overflow"));
     checkbox(ctx, "perspective-correct", render.perspective_correct, preset_field("scene.render.perspective_correct"));
+    checkbox(ctx, "attenuation limit", render.attenuation_limit, preset_field("scene.render.attenuation_limit"));
+    checkbox(ctx, "two-sided", render.two_sided, preset_field("scene.render.two_sided"));
     color_field(ctx, "background", render.background, preset_field("scene.render.background"));
 
     section("Mesh");

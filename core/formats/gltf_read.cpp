@@ -75,10 +75,22 @@ PbrFactors read_factors(const tinygltf::Material& material, const std::string& f
         {"emissiveTexture", material.emissiveTexture.index}};
     for (const auto& [name, index] : textures)
         if (index >= 0) warnings.push_back(field + "." + name + ": textures have no Phong equivalent, ignored");
-    if (material.emissiveFactor.size() == 3 &&
-        std::any_of(material.emissiveFactor.begin(), material.emissiveFactor.end(), [](double e) { return e != 0; }))
-        warnings.push_back(field + ".emissiveFactor: emission has no Phong equivalent, ignored");
     return f;
+}
+
+// ke = emissiveFactor times KHR_materials_emissive_strength's emissiveStrength (docs/gltf.md);
+// a factor outside what the validator accepts reads as 0 there.
+Color read_emission(const tinygltf::Material& material) {
+    if (material.emissiveFactor.size() != 3) return Color(0.0);
+    double strength = 1.0;
+    if (auto it = material.extensions.find("KHR_materials_emissive_strength"); it != material.extensions.end())
+        if (auto s = number_member(it->second, "emissiveStrength"); s && std::isfinite(*s) && *s >= 0) strength = *s;
+    Color ke;
+    for (int i = 0; i < 3; ++i) {
+        const double e = material.emissiveFactor[i] * strength;
+        ke[i] = std::isfinite(e) && e > 0 ? e : 0.0;
+    }
+    return ke;
 }
 
 bool close(double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); }
@@ -129,6 +141,7 @@ std::vector<GltfMaterial> parse_gltf_materials(std::string_view bytes, const std
             preset.description = "Imported from " + fs::path(source).filename().string() + " (" + field +
                                  ") by the inverse mapping of docs/gltf.md";
             preset.material = mapped.value;
+            preset.material->emission = read_emission(m);
             out.preset = preset;
             for (const std::string& w : factor_warnings) out.warnings.push_back(source + ": " + w);
             for (const std::string& w : mapped.warnings) out.warnings.push_back(source + ": " + field + ": " + w);

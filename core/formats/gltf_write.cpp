@@ -137,7 +137,19 @@ std::vector<int> add_lights_and_camera(tinygltf::Model& model, const Scene& scen
         const double peak = std::max({colour.r, colour.g, colour.b});
         tinygltf::Light gltf_light;
         gltf_light.name = field;
-        gltf_light.type = light.type == LightType::point ? "point" : "directional";
+        // A spot light without a cone (cutoff 180) is a point light to glTF.
+        const bool cone = light.type == LightType::spot && light.spot_cutoff != kSpotCutoffOff;
+        const bool positional = light.type != LightType::directional;
+        gltf_light.type = cone ? "spot" : positional ? "point" : "directional";
+        if (cone) {
+            // glTF's cone: full intensity inside innerConeAngle, none outside outerConeAngle.
+            // The outer angle is the cutoff; OpenGL's cos^e falloff becomes the inner angle at
+            // which cos^e has fallen to 1/2 (no falloff, e = 0: just inside the cutoff).
+            const double outer = light.spot_cutoff * M_PI / 180.0;
+            const double half = light.spot_exponent > 0 ? std::acos(std::pow(0.5, 1.0 / light.spot_exponent)) : outer;
+            gltf_light.spot.outerConeAngle = outer;
+            gltf_light.spot.innerConeAngle = std::min(half, 0.99 * outer);
+        }
         gltf_light.color = peak > 0 ? std::vector<double>{colour.r / peak, colour.g / peak, colour.b / peak}
                                     : std::vector<double>{1, 1, 1};
         gltf_light.intensity = peak;
@@ -145,17 +157,25 @@ std::vector<int> add_lights_and_camera(tinygltf::Model& model, const Scene& scen
         extras["diffuse"] = number_array({light.diffuse.r, light.diffuse.g, light.diffuse.b});
         extras["specular"] = number_array({light.specular.r, light.specular.g, light.specular.b});
         extras["intensity"] = Value(light.intensity);
-        if (light.type == LightType::point)
+        if (positional)
             extras["attenuation"] = Value(Value::Object{{"c1", Value(light.attenuation.c1)},
                                                         {"c2", Value(light.attenuation.c2)},
                                                         {"c3", Value(light.attenuation.c3)}});
+        if (light.ambient != Color(0.0)) extras["ambient"] = number_array({light.ambient.r, light.ambient.g, light.ambient.b});
+        if (light.type == LightType::spot) {
+            extras["spot_direction"] = number_array({light.spot_direction.x, light.spot_direction.y, light.spot_direction.z});
+            extras["spot_cutoff"] = Value(light.spot_cutoff);
+            extras["spot_exponent"] = Value(light.spot_exponent);
+        }
         gltf_light.extras = Value(std::move(extras));
         model.lights.push_back(gltf_light);
 
         tinygltf::Node node;
         node.name = field;
-        if (light.type == LightType::point) node.translation = {light.position.x, light.position.y, light.position.z};
-        else set_rotation(node, look_rotation(light.direction, {0, 1, 0}));
+        if (positional) node.translation = {light.position.x, light.position.y, light.position.z};
+        // glTF's directional and spot lights shine along the node's -z.
+        if (!positional) set_rotation(node, look_rotation(light.direction, {0, 1, 0}));
+        else if (cone) set_rotation(node, look_rotation(light.spot_direction, {0, 1, 0}));
         node.extensions["KHR_lights_punctual"] =
             Value(Value::Object{{"light", Value(static_cast<int>(model.lights.size() - 1))}});
         model.nodes.push_back(node);
@@ -231,6 +251,19 @@ GltfExport export_gltf(const Preset& preset, const GltfExportOptions& options) {
         {"specularFactor", Value(f.specular)},
         {"specularColorFactor", number_array({f.specular_color.r, f.specular_color.g, f.specular_color.b})}});
     model.extensionsUsed.push_back("KHR_materials_specular");
+    // Emission ke: emissiveFactor is in [0,1], so a brighter ke is split into its hue
+    // and KHR_materials_emissive_strength's scale (docs/gltf.md).
+    const Color& ke = material.emission;
+    const double ke_peak = std::max({ke.r, ke.g, ke.b});
+    if (ke_peak > 0) {
+        const double scale = ke_peak > 1 ? ke_peak : 1;
+        gltf_material.emissiveFactor = {ke.r / scale, ke.g / scale, ke.b / scale};
+        if (scale > 1) {
+            gltf_material.extensions["KHR_materials_emissive_strength"] =
+                Value(Value::Object{{"emissiveStrength", Value(scale)}});
+            model.extensionsUsed.push_back("KHR_materials_emissive_strength");
+        }
+    }
 
     std::vector<int> roots;
     if (options.mesh) roots.push_back(add_mesh(model, *options.mesh));

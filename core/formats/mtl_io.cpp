@@ -52,6 +52,18 @@ Color read_color(const double (&rgb)[3], const char* key, const std::string& whe
     return c;
 }
 
+// Ke, the emission: each channel >= 0, with no upper bound (docs/model.md).
+Color read_emission(const double (&rgb)[3], const std::string& where, std::vector<std::string>& warnings) {
+    Color c;
+    for (int i = 0; i < 3; ++i) {
+        const double x = snap_to_written_decimal(rgb[i]);
+        c[i] = std::isfinite(x) && x > 0.0 ? x : 0.0;
+        if (c[i] != x)
+            warnings.push_back(where + "Ke[" + std::to_string(i) + "] " + number_text(x) + " is not >= 0; using 0");
+    }
+    return c;
+}
+
 }  // namespace
 
 std::vector<Preset> parse_mtl(std::string_view text, const std::string& source, std::vector<std::string>* warnings) {
@@ -77,6 +89,7 @@ std::vector<Preset> parse_mtl(std::string_view text, const std::string& source, 
         material.ka = read_color(m.ambient, "Ka", where, notes);
         material.kd = read_color(m.diffuse, "Kd", where, notes);
         material.ks = read_color(m.specular, "Ks", where, notes);
+        material.emission = read_emission(m.emission, where, notes);
         material.shininess = snap_to_written_decimal(m.shininess);
         // Ns is n itself. Ns 0 (common in exporters) is no valid exponent; a tiny one looks the same.
         if (!(material.shininess > 0) || !std::isfinite(material.shininess)) {
@@ -128,6 +141,8 @@ std::string format_mtl(const std::string& name, const Material& material, const 
     out += "Kd " + rgb(material.kd) + "\n";
     out += "Ks " + rgb(material.ks) + "\n";
     out += "Ns " + number_text(material.shininess) + "\n";
+    // Ke only when there is emission, so that a material without keeps its former file.
+    if (material.emission != Color(0.0)) out += "Ke " + rgb(material.emission) + "\n";
     // illum 1: colour and ambient, no highlight; illum 2: highlight on.
     out += std::string("illum ") + (material.ks == Color(0.0) ? "1" : "2") + "\n";
     return out;

@@ -62,7 +62,7 @@ std::string loader_verdict(const fs::path& file) {
 
 TEST(Schema, EveryShippedPresetIsValid) {
     const auto verdicts = ajv_verdicts(kSource / "presets");
-    EXPECT_GE(verdicts.size(), 24u + 4u + 6u);
+    EXPECT_GE(verdicts.size(), 24u + 7u + 6u);  // materials, rigs (3 OpenGL examples among them), artifacts
     for (const auto& [file, problem] : verdicts) EXPECT_EQ(problem, "") << file;
 }
 

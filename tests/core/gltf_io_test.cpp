@@ -273,7 +273,9 @@ TEST(GltfImport, AnotherToolsMaterialsByTheInverseMapping) {
     std::string all;
     for (const std::string& w : m[3].warnings) all += w + "\n";
     EXPECT_NE(all.find("materials[3].pbrMetallicRoughness.baseColorTexture: textures have no Phong equivalent"), std::string::npos) << all;
-    EXPECT_NE(all.find("materials[3].emissiveFactor"), std::string::npos) << all;
+    // emissiveFactor is the emission ke (docs/gltf.md), no longer a warning.
+    EXPECT_EQ(all.find("emissiveFactor"), std::string::npos) << all;
+    EXPECT_EQ(m[3].preset->material->emission, Color(1, 0, 0));
 }
 
 TEST(GltfImport, AMalformedShadelabPresetInExtrasNamesItsField) {
@@ -547,6 +549,45 @@ TEST(GltfMeshPreset, AFileMeshNeedsItsPathAndKeepsIt) {
     } catch (const PresetError& e) {
         EXPECT_STREQ(e.what(), R"(p.json: scene.mesh.path: required when the shape is "file" (a .gltf or .glb file))");
     }
+}
+
+}  // namespace
+}  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// OpenGL's terms in glTF (docs/gltf.md): a spot light's cone, and an emission above 1.
+TEST(GltfExport, SpotLightConeAndEmissiveStrength) {
+    Preset preset;
+    preset.material = Material{};
+    preset.material->emission = {0.5, 2.0, 1.0};
+    preset.scene = Scene{};
+    Light spot;
+    spot.type = LightType::spot;
+    spot.spot_direction = {0, -1, 0};
+    spot.spot_cutoff = 60;
+    spot.spot_exponent = 4;
+    preset.scene->lights = {spot};
+    GltfExportOptions options;
+    options.lights = true;
+    const Json j = json_of(export_gltf(preset, options).bytes, false);
+    const Json& m = j["materials"][0];
+    EXPECT_EQ(m["emissiveFactor"], Json::array({0.25, 1.0, 0.5}));
+    EXPECT_EQ(m["extensions"]["KHR_materials_emissive_strength"]["emissiveStrength"], 2.0);
+    const Json& light = j["extensions"]["KHR_lights_punctual"]["lights"][0];
+    EXPECT_EQ(light["type"], "spot");
+    EXPECT_NEAR(light["spot"]["outerConeAngle"].get<double>(), M_PI / 3, 1e-12);
+    // cos^4 falls to 1/2 at acos(0.5^(1/4)) = 32.765 degrees.
+    EXPECT_NEAR(light["spot"]["innerConeAngle"].get<double>(), 32.7654 * M_PI / 180, 1e-5);
+    EXPECT_EQ(light["extras"]["spot_cutoff"], 60.0);
+    expect_near(rotated(j["nodes"][0]["rotation"], {0, 0, -1}), {0, -1, 0});
+    // And back exactly, through the extras.
+    const std::vector<GltfMaterial> back = parse_gltf_materials(export_gltf(preset, options).bytes, "spot.gltf", {});
+    ASSERT_EQ(back.size(), 1u);
+    ASSERT_TRUE(back[0].preset && back[0].preset->scene);
+    EXPECT_EQ(back[0].preset->scene->lights[0], spot);
+    EXPECT_EQ(back[0].preset->material->emission, preset.material->emission);
 }
 
 }  // namespace

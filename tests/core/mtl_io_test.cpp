@@ -115,3 +115,25 @@ TEST(MtlRoundTrip, ExportThenImportIsTheIdentity) {
 
 }  // namespace
 }  // namespace shadelab
+
+namespace shadelab {
+namespace {
+
+// Ke, the emission (docs/presets.md, "MTL interchange"): written only when not zero, read
+// as it is (it may exceed 1), a negative channel read as 0 with a warning.
+TEST(MtlEmission, KeIsReadAndWritten) {
+    Material glowing;
+    glowing.emission = {0.25, 1.5, 0};
+    const std::string text = format_mtl("glow", glowing);
+    EXPECT_NE(text.find("\nKe 0.25 1.5 0\n"), std::string::npos) << text;
+    EXPECT_EQ(format_mtl("plain", Material{}).find("Ke"), std::string::npos);
+    EXPECT_EQ(parse_mtl(text, "glow.mtl")[0].material->emission, glowing.emission);
+    std::vector<std::string> warnings;
+    const auto back = parse_mtl("newmtl m\nKd 1 1 1\nKe 0.5 -1 0.125\n", "m.mtl", &warnings);
+    EXPECT_EQ(back[0].material->emission, Color(0.5, 0, 0.125));
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], "m.mtl: m: Ke[1] -1 is not >= 0; using 0");
+}
+
+}  // namespace
+}  // namespace shadelab

@@ -1,11 +1,14 @@
 // The presets Shadelab ships: canonical bytes, and the values of their sources.
 #include "core/formats/preset_io.h"
 #include "core/library/preset_library.h"
+#include "core/model/mesh.h"
+#include "core/render/renderer.h"
 
 #include "test_files.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -28,7 +31,8 @@ std::vector<fs::path> shipped_files() {
 
 TEST(ShippedPresets, AreCanonicalAndRoundTripByteForByte) {
     const auto files = shipped_files();
-    ASSERT_GE(files.size(), 24u + 4u);
+    // 24 materials, 7 rigs (3 of them the OpenGL examples), 6 artifacts.
+    ASSERT_EQ(files.size(), 24u + 7u + 6u);
     for (const fs::path& file : files) {
         SCOPED_TRACE(file.string());
         const std::string bytes = slurp(file);
@@ -104,6 +108,30 @@ TEST(ShippedPresets, TheTeapotsRigIsTheBooksLighting) {
     EXPECT_EQ(s.lights[0].diffuse, glm::dvec3(1));
     EXPECT_EQ(s.lights[0].specular, glm::dvec3(1));
     EXPECT_EQ(s.render.viewer, Viewer::infinite);
+}
+
+// The OpenGL examples (docs/presets.md): the spot light of the OpenGL Programming Guide,
+// and two-sided lighting, which draws a plane seen from behind that one-sided culls.
+TEST(ShippedPresets, OpenGlRigsAreTheClassicExamples) {
+    const Scene spot = *load_preset(kShipped / "rigs" / "opengl-spot-light.json").scene;
+    ASSERT_EQ(spot.lights.size(), 1u);
+    EXPECT_EQ(spot.lights[0].type, LightType::spot);
+    EXPECT_EQ(spot.lights[0].spot_cutoff, 45);
+    EXPECT_EQ(spot.lights[0].spot_exponent, 2);
+    EXPECT_FALSE(spot.render.attenuation_limit);
+
+    Scene two = *load_preset(kShipped / "rigs" / "opengl-two-sided.json").scene;
+    EXPECT_TRUE(two.render.two_sided);
+    two.render.width = two.render.height = 64;
+    const Mesh plane = make_plane(two.mesh.stacks, two.mesh.slices);
+    Renderer renderer;
+    const auto covered = [&] {
+        renderer.render(Material{}, two, plane);
+        return std::count_if(renderer.depth().begin(), renderer.depth().end(), [](float d) { return d > 0; });
+    };
+    EXPECT_GT(covered(), 64 * 64 / 4);
+    two.render.two_sided = false;
+    EXPECT_EQ(covered(), 0);
 }
 
 TEST(ShippedPresets, RigsHoldOnlyScenes) {
