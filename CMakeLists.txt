@@ -55,6 +55,9 @@ find_package(CLI11 CONFIG REQUIRED)
 # MTL parsing (core/formats/mtl_io.cpp); the double build keeps colours at double precision.
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(TinyGLTF REQUIRED)  # Debian: TinyGLTF::TinyGLTF, a shared library
+# PNG without OpenImageIO (core/formats/png_io.cpp); at the top, so that every
+# target built from core's sources (the Python module's copy too) sees PNG::PNG.
+find_package(PNG REQUIRED)
 
 add_subdirectory(core)
 if(SHADELAB_FUZZ)

@@ -8,14 +8,14 @@ JOBS ?= $(shell nproc)
 
 # Debian packages building and running need (help2man writes the man pages at build time).
 PACKAGES := build-essential cmake ninja-build pkg-config \
-  libglm-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev \
+  libglm-dev nlohmann-json3-dev libpng-dev libopenimageio-dev libcli11-dev \
   libtinygltf-dev libtinyobjloader-dev libimgui-dev libglfw3-dev libgl-dev fonts-dejavu-core \
   help2man pybind11-dev python3-dev python3-numpy
 # The tests: GoogleTest, Xvfb and its drivers, clang for libFuzzer, man for the man
 # pages, dpkg-shlibdeps (dpkg-dev) for the package test.
 TEST_PACKAGES := libgtest-dev libosmesa6-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev python3-pytest python3-distributed
 # bench/: Google Benchmark and OSMesa (the llvmpipe reference).
-BENCH_PACKAGES := libbenchmark-dev libosmesa6-dev
+BENCH_PACKAGES := libbenchmark-dev libosmesa6-dev time
 # make deb: dpkg-shlibdeps (dpkg-dev) computes Depends; lintian checks the package.
 DEB_PACKAGES := dpkg-dev lintian
 # make install: where to. DESTDIR, when set, is prepended (staged installs).

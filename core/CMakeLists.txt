@@ -13,7 +13,6 @@ target_compile_definitions(shadelab_core PUBLIC SHADELAB_VERSION="${PROJECT_VERS
                            SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # PNG through libpng (formats/png_io.cpp); every other image format through
 # OpenImageIO, in a module loaded with dlopen() on first use (docs/startup.md).
-find_package(PNG REQUIRED)
 target_link_libraries(shadelab_core
   PUBLIC glm::glm Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json PNG::PNG tinyobjloader::tinyobjloader_double TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
