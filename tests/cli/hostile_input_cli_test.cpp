@@ -12,32 +12,6 @@
 namespace shadelab {
 namespace {
 
-// Runs shadelab with standard input read from the file `input` (a device, say).
-CommandResult run_with_stdin_file(const std::vector<std::string>& args, const std::string& input) {
-    TempDir dir;
-    const std::string out = dir.path("stdout"), err = dir.path("stderr");
-    const pid_t pid = fork();
-    if (pid == 0) {
-        std::vector<char*> argv;
-        std::string exe = SHADELAB_EXE;
-        argv.push_back(exe.data());
-        std::vector<std::string> copy = args;
-        for (std::string& a : copy) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        if (!freopen(input.c_str(), "rb", stdin) || !freopen(out.c_str(), "wb", stdout) || !freopen(err.c_str(), "wb", stderr))
-            _exit(127);
-        execv(exe.c_str(), argv.data());
-        _exit(127);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    CommandResult r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-}
-
 std::string deep_preset() {
     return R"({"shadelab": 1, "material": )" + std::string(200000, '[') + std::string(200000, ']') + "}";
 }
@@ -73,7 +47,7 @@ TEST(HostileInputs, DevicesAsFilesAreRefused) {
 
 TEST(HostileInputs, EndlessStandardInputIsBounded) {
     TempDir dir;
-    const CommandResult r = run_with_stdin_file({"render", "-", "-o", dir.path("z.png")}, "/dev/zero");
+    const CommandResult r = run_shadelab_with_stdin_file({"render", "-", "-o", dir.path("z.png")}, "/dev/zero");
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.err, "shadelab render: standard input: larger than the 16 MiB limit of a preset file (docs/reliability.md)\n");
     EXPECT_FALSE(std::filesystem::exists(dir.path("z.png")));

@@ -46,10 +46,11 @@ inline std::string read_file(const std::string& path) {
     return s.str();
 }
 
-// Runs shadelab with `args` (no shell), standard input from `input` text.
-inline CommandResult run_shadelab(const std::vector<std::string>& args, const std::string& input = "") {
+// Runs shadelab with `args` (no shell), standard input read from the file
+// `stdin_path` (a device or a FIFO too).
+inline CommandResult run_shadelab_with_stdin_file(const std::vector<std::string>& args, const std::string& stdin_path) {
     TempDir dir;
-    const std::string in = dir.write("stdin", input), out = dir.path("stdout"), err = dir.path("stderr");
+    const std::string out = dir.path("stdout"), err = dir.path("stderr");
     const pid_t pid = fork();
     if (pid == 0) {
         std::vector<char*> argv;
@@ -58,7 +59,8 @@ inline CommandResult run_shadelab(const std::vector<std::string>& args, const st
         std::vector<std::string> copy = args;
         for (std::string& a : copy) argv.push_back(a.data());
         argv.push_back(nullptr);
-        if (!freopen(in.c_str(), "rb", stdin) || !freopen(out.c_str(), "wb", stdout) || !freopen(err.c_str(), "wb", stderr))
+        if (!freopen(stdin_path.c_str(), "rb", stdin) || !freopen(out.c_str(), "wb", stdout) ||
+            !freopen(err.c_str(), "wb", stderr))
             _exit(127);
         execv(exe.c_str(), argv.data());
         _exit(127);
@@ -70,6 +72,12 @@ inline CommandResult run_shadelab(const std::vector<std::string>& args, const st
     r.out = read_file(out);
     r.err = read_file(err);
     return r;
+}
+
+// Runs shadelab with `args` (no shell), standard input from `input` text.
+inline CommandResult run_shadelab(const std::vector<std::string>& args, const std::string& input = "") {
+    TempDir dir;
+    return run_shadelab_with_stdin_file(args, dir.write("stdin", input));
 }
 
 }  // namespace shadelab

@@ -9,13 +9,15 @@ and a home of its own (no user presets, no settings), so an example can only use
 what ships. Within a document the examples run in order, in one folder, so a
 later one may read what an earlier one wrote, as a reader following the page does.
 
-What counts as an example (docs/cli.md, "Examples are tests"):
+What counts as an example:
 - a ```sh block: every line is a command that must exit 0; a line ending in
   `# exit N` must exit N; a line ending in `\\` continues on the next; comment
   lines and blank lines are skipped;
 - a ```console block: lines starting with `$ ` are commands, and the lines up to
   the next command are its expected standard output, compared exactly, except
   that a line `...` stands for any number of lines;
+- ```text blocks are not run: commands for a cluster or a build tree, shown as
+  they would be typed there (docs/python.md's are exercised by tests/python);
 - set-up commands (`make ...`) are what CI itself runs, and `sudo ...` changes the
   machine, so neither is run here.
 """

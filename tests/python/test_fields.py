@@ -37,6 +37,10 @@ def schema_of(path):
 
 def number_schema(field):
     node = schema_of(field.path)
+    if "anyOf" in node:  # a range plus extra constants (spot_cutoff's 180): the range's branch
+        ranges = [branch for branch in node["anyOf"] if "const" not in branch]
+        assert len(ranges) == 1
+        node = {**{k: v for k, v in node.items() if k != "anyOf"}, **ranges[0]}
     if field.type in ("rgb", "vec3"):
         node = resolve(node)
         assert all(resolve(item) == resolve(node["prefixItems"][0]) for item in node["prefixItems"])
@@ -95,6 +99,8 @@ def preset_for(field):
     p.set("material.kd", [0.5, 0.5, 0.5])
     if field.path.startswith("scene.mesh."):
         p.set("scene.mesh.shape", "cube")  # no shape minimum: the table's own bounds apply
+    if field.path.startswith("scene.lights[].spot_"):
+        p.set("scene.lights[0].type", "spot")  # only a spot light keeps its cone
     return p
 
 

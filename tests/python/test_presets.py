@@ -112,7 +112,7 @@ def test_lights_are_a_list_to_append_to_and_delete_from():
     with pytest.raises(IndexError):
         p.scene.lights[99]
     with pytest.raises(ValueError, match="type"):
-        p.scene.lights.append(type="spot")
+        p.scene.lights.append(type="area")
     assert len(p.scene.lights) == n
     p.scene.lights.clear()
     assert len(p.scene.lights) == 0
@@ -188,6 +188,7 @@ def test_validate_file_gives_every_problem_as_the_cli_does(tmp_path):
                    ' "scene": {"render": {"shading": "raytraced"}}}')
     cli = run_cli("preset", "validate", bad, check=False)
     assert cli.returncode != 0
-    expected = [line for line in cli.stderr.splitlines() if line.startswith(str(bad))]
+    prefix = "shadelab preset: "  # every CLI error names its subcommand first
+    expected = [line.removeprefix(prefix) for line in cli.stderr.splitlines() if line.startswith(prefix + str(bad))]
     assert len(expected) == 3
     assert shadelab.validate_file(bad) == expected
