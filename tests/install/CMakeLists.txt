@@ -15,7 +15,7 @@ add_test(NAME install.package
   COMMAND ${SHADELAB_BASH} ${_install_tests}/package_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${_scratch}/package)
 set_tests_properties(install.relocated install.man_pages install.completion install.package
   PROPERTIES SKIP_RETURN_CODE 77 LABELS install)
-set_tests_properties(install.package PROPERTIES TIMEOUT 120)
+set_tests_properties(install.package PROPERTIES TIMEOUT 600)  # a cap against a hang: sanitized binaries pack slowly
 set_tests_properties(install.man_pages PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The search order for the shipped presets, as a unit (no installation needed).
