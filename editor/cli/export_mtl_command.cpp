@@ -55,7 +55,7 @@ int run_export_mtl(const ExportMtlOptions& o) {
         std::cerr << prefix << e.what() << "\n";
         return kExitFailure;
     }
-    status(o.verbosity, "export-mtl", "wrote " + o.output + " (newmtl " + name + ")");
+    status(o.verbosity, "export-mtl", "wrote " + o.output + " (newmtl " + mtl_name(name) + ")");  // the name as written
     return kExitOk;
 }
 

@@ -86,6 +86,7 @@ TEST(HostileInputs, MtlNamesWithBlanksAreOneWord) {
         "material": {"kd": [0.02, 0.02, 0.02], "ks": [0.1, 0.1, 0.1]}})");
     CommandResult r = run_shadelab({"export-mtl", preset, "-o", dir.path("rubber.mtl")});
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err, "shadelab export-mtl: wrote " + dir.path("rubber.mtl") + " (newmtl Black_rubber)\n");
     const std::string mtl = read_file(dir.path("rubber.mtl"));
     EXPECT_NE(mtl.find("# name: Black rubber\nnewmtl Black_rubber\n"), std::string::npos) << mtl;
     r = run_shadelab({"import", dir.path("rubber.mtl"), "-o", dir.path("back")});
