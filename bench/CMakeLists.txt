@@ -1,4 +1,6 @@
 # Benchmarks (issue 7): built in the release preset, run by `make bench`, never by `make test`.
+# The scenes read the shipped presets from the source tree.
+add_compile_definitions(SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(benchmark REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -9,8 +9,11 @@ foreach(room IN LISTS SHADELAB_CORE_ROOMS)
 endforeach()
 add_library(shadelab_core STATIC ${SHADELAB_CORE_SOURCES})
 target_include_directories(shadelab_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(shadelab_core PUBLIC SHADELAB_VERSION="${PROJECT_VERSION}"
-                           SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(shadelab_core PUBLIC SHADELAB_VERSION="${PROJECT_VERSION}")
+# The source tree's path reaches the one file that offers it (to a binary still in
+# its build tree), so that every other object is the same in any checkout.
+set_property(SOURCE library/preset_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # PNG through libpng (formats/png_io.cpp); every other image format through
 # OpenImageIO, in a module loaded with dlopen() on first use (docs/startup.md).
 target_link_libraries(shadelab_core

@@ -1,3 +1,5 @@
+# Tests name the shipped presets and test data by their place in the source tree.
+add_compile_definitions(SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 
 # Unit tests of core/: no window, no GL, no ImGui.
@@ -109,7 +111,8 @@ if(SHADELAB_TEST_OSMESA_FOUND)
   file(GLOB SHADELAB_OPENGL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/opengl/*.cpp)
   add_executable(opengl_tests ${SHADELAB_OPENGL_TESTS})
   target_link_libraries(opengl_tests PRIVATE shadelab_core PkgConfig::SHADELAB_TEST_OSMESA GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(opengl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+  gtest_discover_tests(opengl_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/opengl/lsan.supp")
 else()
   message(STATUS "OSMesa not found: tests/opengl is not built (make test installs libosmesa6-dev)")
 endif()

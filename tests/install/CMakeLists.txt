@@ -1,6 +1,8 @@
 # The installation (docs/install.md): an installed and moved prefix, the man
 # pages, the bash completion, the Debian package. Shell scripts; exit code 77
 # means a tool they need is missing (skipped, not failed).
+# Tests name the shipped presets and test data by their place in the source tree.
+add_compile_definitions(SHADELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set(_install_tests ${CMAKE_CURRENT_SOURCE_DIR})
 set(_scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 find_program(SHADELAB_BASH bash REQUIRED)

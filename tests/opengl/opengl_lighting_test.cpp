@@ -40,7 +40,9 @@ public:
         ok_ = context_ && OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, kSide, kSide);
     }
     ~Context() {
-        if (context_) OSMesaDestroyContext(context_);
+        if (!context_) return;
+        OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+        OSMesaDestroyContext(context_);
     }
     bool ok() const { return ok_; }
     // The buffer, rows flipped to top first; covered where alpha is set (cleared to 0).
