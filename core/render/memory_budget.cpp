@@ -85,6 +85,27 @@ RenderMemory estimate_render_memory(const Scene& scene, std::size_t workers, std
     return estimate_render_memory(scene.render.width, scene.render.height, workers, counts.vertices, counts.triangles);
 }
 
+RenderMemory estimate_term_render_memory(const Scene& scene, const TermRequest& request, std::size_t workers,
+                                         std::uint64_t file_bytes) {
+    RenderMemory m = estimate_render_memory(scene, workers, file_bytes);
+    const MeshCounts counts = mesh_counts(scene.mesh, file_bytes);
+    const std::uint64_t pixels =
+        times(static_cast<std::uint64_t>(std::max(scene.render.width, 0)), static_cast<std::uint64_t>(std::max(scene.render.height, 0)));
+    // A point's floats: the four summed terms (term_shading.h's TermLayout), then each image's channels.
+    std::uint64_t channels = 0;
+    for (const TermSpec& spec : request.terms) channels += static_cast<std::uint64_t>(term_channels(spec.kind));
+    const std::uint64_t point_floats = 12 + channels;
+    std::uint64_t terms = times(pixels, sizeof(float) * (channels + 3) + 1);           // the images, combined, coverage
+    terms = plus(terms, times(pixels, sizeof(float) * Varyings::kMax));                 // the visibility results
+    // The terms kept per vertex (Gouraud, twice when two-sided) or per face (flat).
+    std::uint64_t points = 0;
+    if (scene.render.shading == Shading::gouraud) points = times(counts.vertices, scene.render.two_sided ? 2 : 1);
+    if (scene.render.shading == Shading::flat) points = counts.triangles;
+    terms = plus(terms, times(points, sizeof(float) * point_floats));
+    m.terms = terms;
+    return m;
+}
+
 std::optional<std::uint64_t> parse_byte_size(std::string_view text) {
     if (text.empty()) return std::nullopt;
     std::uint64_t unit = 1;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/model/model.h"
+#include "core/render/terms.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -27,7 +28,8 @@ struct RenderMemory {
     std::uint64_t depth = 0;    // the depth buffer
     std::uint64_t scratch = 0;  // per worker: a band's depth and varyings, and a shading batch
     std::uint64_t mesh = 0;     // the mesh and what the renderer keeps per vertex and per triangle
-    std::uint64_t total() const { return image + depth + scratch + mesh; }
+    std::uint64_t terms = 0;    // a term render's (terms.h): its images, visibility results and per-vertex or per-face terms
+    std::uint64_t total() const { return image + depth + scratch + mesh + terms; }
 };
 
 // An upper bound of what Renderer::render allocates for a width x height
@@ -48,6 +50,12 @@ MeshCounts mesh_counts(const MeshSpec& spec, std::uint64_t file_bytes = 0);
 
 // The estimate of rendering `scene` on `workers` threads.
 RenderMemory estimate_render_memory(const Scene& scene, std::size_t workers, std::uint64_t file_bytes = 0);
+
+// The estimate of render_terms(scene, request) on `workers` threads: the render's, plus
+// the term images (4 bytes a channel), the combined image and the coverage, each pixel's
+// visibility results, and the terms kept per vertex (twice when two-sided) or per face.
+RenderMemory estimate_term_render_memory(const Scene& scene, const TermRequest& request, std::size_t workers,
+                                         std::uint64_t file_bytes = 0);
 
 // "4G", "512M", "100K", "1234": bytes; nullopt for anything else.
 std::optional<std::uint64_t> parse_byte_size(std::string_view text);

@@ -37,26 +37,30 @@ std::size_t grain_for(std::size_t n, std::size_t workers, std::size_t largest) {
 
 }  // namespace
 
-const Image& Renderer::render(const Material& material, const Scene& scene, const Mesh& mesh) {
+Projection Renderer::begin_frame(const Material& material, const Scene& scene) {
     const RenderSettings& settings = scene.render;
     const int width = settings.width, height = settings.height;
     prepare_shading(material, scene, ctx_);
-    const Projection projection = make_projection(scene.camera, width, height);
-
+    frame_width_ = width;
     // Buffers resized in place (every pixel is written below): a vector keeps its
     // capacity, so going back to an earlier, larger size (the editor's coarse and
     // full previews alternate) allocates and faults in nothing new.
-    radiance_.width = width;
-    radiance_.height = height;
-    radiance_.pixels.resize(std::size_t(width) * height);
-    depth_.resize(radiance_.pixels.size());
+    depth_.resize(std::size_t(width) * height);
     const std::size_t workers = pool_ ? pool_->size() : 1;
     scratch_.resize(workers);
     for (BandScratch& s : scratch_) {
         s.depth.resize(std::size_t(kBandRows) * width + kSpanLanes);
         s.varying.resize(Varyings::kMax * s.depth.size());
     }
+    return make_projection(scene.camera, width, height);
+}
 
+const Image& Renderer::render(const Material& material, const Scene& scene, const Mesh& mesh) {
+    const RenderSettings& settings = scene.render;
+    const Projection projection = begin_frame(material, scene);
+    radiance_.width = settings.width;
+    radiance_.height = settings.height;
+    radiance_.pixels.resize(std::size_t(settings.width) * settings.height);
     switch (settings.shading) {
     case Shading::flat: render_with(flat_, mesh, settings, projection); break;
     case Shading::gouraud: render_with(gouraud_, mesh, settings, projection); break;
@@ -64,6 +68,15 @@ const Image& Renderer::render(const Material& material, const Scene& scene, cons
     }
     return radiance_;
 }
+
+template <Shading S>
+void Renderer::render_visible(const Material& material, const Scene& scene, const Mesh& mesh, TermShading<S>& model) {
+    const Projection projection = begin_frame(material, scene);
+    render_with(model, mesh, scene.render, projection);
+}
+template void Renderer::render_visible(const Material&, const Scene&, const Mesh&, TermShading<Shading::flat>&);
+template void Renderer::render_visible(const Material&, const Scene&, const Mesh&, TermShading<Shading::gouraud>&);
+template void Renderer::render_visible(const Material&, const Scene&, const Mesh&, TermShading<Shading::phong>&);
 
 std::size_t Renderer::allocated_bytes() const {
     std::size_t bytes = radiance_.pixels.capacity() * sizeof(glm::vec3) + depth_.capacity() * sizeof(float) +
@@ -205,7 +218,7 @@ template <class Model>
 [[gnu::always_inline]] inline void Renderer::visibility_pass(const Model& model, int row_begin, int row_end,
                                                              const Mesh& mesh, const RenderSettings& settings,
                                                              BandScratch& s) const {
-    const int width = radiance_.width;
+    const int width = frame_width_;
     const std::size_t band = std::size_t(row_begin / kBandRows);
     for (std::size_t chunk = 0; chunk < chunk_count_; ++chunk) {
         for (const ScreenTriangle* triangle : chunks_[chunk].bins[band]) {
@@ -227,7 +240,7 @@ template <class Model>
 template <class Model>
 SHADELAB_MULTIVERSIONED void Renderer::draw_band(const Model& model, int row_begin, int row_end, const Mesh& mesh,
                                                  const RenderSettings& settings, BandScratch& s) {
-    const int width = radiance_.width;
+    const int width = frame_width_;
     const std::size_t first = std::size_t(row_begin) * width;
     const std::size_t pixels = std::size_t(row_end - row_begin) * width;
     const std::size_t stride = s.depth.size();  // floats per band array
@@ -244,9 +257,13 @@ SHADELAB_MULTIVERSIONED void Renderer::draw_band(const Model& model, int row_beg
     band.depth = depth;
     for (int i = 0; i < Varyings::kMax; ++i) band.v[i] = s.varying.data() + i * stride;
     const glm::vec3 background(settings.background);
-    glm::vec3* const out = radiance_.pixels.data() + first;
+    // A term render leaves the image alone (it may be empty).
+    glm::vec3* const out = records_visibility<Model> ? nullptr : radiance_.pixels.data() + first;
     const bool perspective = settings.perspective_correct;
-    if constexpr (!Model::kBatched) {
+    if constexpr (records_visibility<Model>) {
+        // A term render (term_shading.h): the varyings kept, shaded after the frame.
+        model.record(band, first, pixels);
+    } else if constexpr (!Model::kBatched) {
         for (std::size_t k = 0; k < pixels; ++k)
             out[k] = depth[k] > 0.0f ? Model::fragment(band, k, perspective) : background;
     } else {

@@ -7,6 +7,7 @@
 #include "core/render/memory_budget.h"
 #include "core/render/phong_shading.h"
 #include "core/render/raster.h"
+#include "core/render/term_shading.h"
 #include "core/model/mesh.h"
 #include "core/model/model.h"
 #include "core/shading/illumination.h"
@@ -20,6 +21,10 @@
 namespace shadelab {
 
 class ThreadPool;
+
+// A policy that keeps the visibility results rather than shading them (TermShading).
+template <class Model>
+concept records_visibility = requires { Model::kRecords; };
 
 // Draws meshes with the shading models of docs/model.md over a z-buffer. A Renderer
 // keeps its buffers between frames so that rendering the same size again
@@ -42,6 +47,12 @@ public:
     // scene.render.width x height: linear radiance, unclamped, the background
     // where no surface is. Overflow is a separate step (apply_overflow).
     const Image& render(const Material& material, const Scene& scene, const Mesh& mesh);
+
+    // The visibility pass of a term render (core/render/terms.h: render_terms): the
+    // frame's three stages with `model`, which keeps each pixel's varyings; depth() is
+    // this frame's afterwards, the image is left as it was.
+    template <Shading S>
+    void render_visible(const Material& material, const Scene& scene, const Mesh& mesh, TermShading<S>& model);
 
     // The depth buffer of the last render: 1/w of the nearest surface, 0 where none.
     const std::vector<float>& depth() const { return depth_; }
@@ -73,6 +84,8 @@ private:
         BatchRun runs[ShadingBatch::kCapacity];  // where the batch's points go in the image
         int run_count = 0;
     };
+    // The context, the depth buffer and the scratch of a frame; its projection.
+    Projection begin_frame(const Material& material, const Scene& scene);
     // The three stages with one shading model.
     template <class Model>
     void render_with(Model& model, const Mesh& mesh, const RenderSettings& settings, const Projection& projection);
@@ -91,6 +104,7 @@ private:
 
     ThreadPool* pool_;
     ShadingContext ctx_;
+    int frame_width_ = 0;
     Image radiance_;
     std::vector<float> depth_;
     std::vector<ScreenVertex> screen_;       // per vertex, projected once for all its triangles
