@@ -54,6 +54,9 @@ public:
     template <Shading S>
     void render_visible(const Material& material, const Scene& scene, const Mesh& mesh, TermShading<S>& model);
 
+    // The threads it draws with (null: the calling thread alone).
+    ThreadPool* pool() const { return pool_; }
+
     // The depth buffer of the last render: 1/w of the nearest surface, 0 where none.
     const std::vector<float>& depth() const { return depth_; }
 

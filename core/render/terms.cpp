@@ -2,6 +2,7 @@
 
 #include "core/render/renderer.h"
 #include "core/render/term_shading.h"
+#include "core/render/thread_pool.h"
 
 #include <algorithm>
 #include <cfloat>
@@ -186,35 +187,43 @@ void render_terms_with(Renderer& renderer, const Material& material, const Scene
     renderer.render_visible(material, scene, mesh, model);
     const std::vector<float>& depth = renderer.depth();
     const glm::vec3 background(scene.render.background);
-    std::vector<float> point(std::size_t(layout.floats));
-    for (std::size_t k = 0; k < pixels; ++k) {
-        if (!(depth[k] > 0.0f)) {
-            out.combined.pixels[k] = background;
-            continue;
+    // The terms of each row of pixels, the rows on the renderer's threads.
+    const std::size_t width = std::size_t(out.width);
+    auto shade_row = [&](std::size_t row) {
+        std::vector<float> point(std::size_t(layout.floats));
+        for (std::size_t k = row * width; k < (row + 1) * width; ++k) {
+            if (!(depth[k] > 0.0f)) {
+                out.combined.pixels[k] = background;
+                continue;
+            }
+            out.covered[k] = 1;
+            shade_pixel<S>(ctx, layout, model, mesh, &visible[k * Varyings::kMax], depth[k], scene.render.perspective_correct,
+                           point.data());
+            const float* e = &point[TermLayout::kEmission];
+            const float* a = &point[TermLayout::kAmbient];
+            const float* d = &point[TermLayout::kDiffuse];
+            const float* s = &point[TermLayout::kSpecular];
+            // The combined image's one order (docs/model.md): ((emission + ambient) + diffuse) + specular.
+            glm::vec3 sum;
+            for (int c = 0; c < 3; ++c) sum[c] = ((e[c] + a[c]) + d[c]) + s[c];
+            out.combined.pixels[k] = sum;
+            for (std::size_t i = 0; i < layout.items.size(); ++i) {
+                const TermLayout::Item& item = layout.items[i];
+                const TermKind kind = item.spec.kind;
+                // The four summed terms are the very floats the sum above used.
+                const int offset = kind == TermKind::emission   ? TermLayout::kEmission
+                                   : kind == TermKind::ambient  ? TermLayout::kAmbient
+                                   : kind == TermKind::diffuse  ? TermLayout::kDiffuse
+                                   : kind == TermKind::specular ? TermLayout::kSpecular
+                                                                : item.offset;
+                std::copy_n(&point[std::size_t(offset)], item.channels, &out.terms[i].pixels[k * std::size_t(item.channels)]);
+            }
         }
-        out.covered[k] = 1;
-        shade_pixel<S>(ctx, layout, model, mesh, &visible[k * Varyings::kMax], depth[k], scene.render.perspective_correct,
-                       point.data());
-        const float* e = &point[TermLayout::kEmission];
-        const float* a = &point[TermLayout::kAmbient];
-        const float* d = &point[TermLayout::kDiffuse];
-        const float* s = &point[TermLayout::kSpecular];
-        // The combined image's one order (docs/model.md): ((emission + ambient) + diffuse) + specular.
-        glm::vec3 sum;
-        for (int c = 0; c < 3; ++c) sum[c] = ((e[c] + a[c]) + d[c]) + s[c];
-        out.combined.pixels[k] = sum;
-        for (std::size_t i = 0; i < layout.items.size(); ++i) {
-            const TermLayout::Item& item = layout.items[i];
-            const TermSpec& spec = item.spec;
-            // The four summed terms are the very floats the sum above used.
-            const int offset = spec.kind == TermKind::emission ? TermLayout::kEmission
-                               : spec.kind == TermKind::ambient ? TermLayout::kAmbient
-                               : spec.kind == TermKind::diffuse ? TermLayout::kDiffuse
-                               : spec.kind == TermKind::specular ? TermLayout::kSpecular
-                                                                 : item.offset;
-            std::copy_n(&point[std::size_t(offset)], item.channels, &out.terms[i].pixels[k * std::size_t(item.channels)]);
-        }
-    }
+    };
+    const std::size_t rows = std::size_t(out.height);
+    if (ThreadPool* pool = renderer.pool()) pool->parallel_for(rows, shade_row);
+    else
+        for (std::size_t row = 0; row < rows; ++row) shade_row(row);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "core/render/memory_budget.h"
 #include "core/render/renderer.h"
 #include "core/render/terms.h"
+#include "core/render/thread_pool.h"
 
 #include <gtest/gtest.h>
 
@@ -267,6 +268,23 @@ TEST(TermsByHand, EachShadingModelsRuleOnAPlane) {
                 }
             EXPECT_GT(covered, 1000);
         }
+    }
+}
+
+// On threads, each pixel's terms are the same floats as on one thread.
+TEST(TermThreads, ThePoolChangesNoBit) {
+    for (Shading shading : {Shading::flat, Shading::gouraud, Shading::phong}) {
+        const Scene scene = rich_scene(shading, LightType::spot, SpecularModel::phong);
+        const Mesh mesh = build_mesh(scene.mesh);
+        const TermRequest request = request_of({"diffuse", "specular", "n_dot_l1", "normal"});
+        Renderer alone;
+        ThreadPool pool(3);
+        Renderer threaded(&pool);
+        const TermRender a = render_terms(alone, rich_material(), scene, mesh, request);
+        const TermRender b = render_terms(threaded, rich_material(), scene, mesh, request);
+        EXPECT_EQ(a.covered, b.covered);
+        EXPECT_TRUE(std::memcmp(a.combined.pixels.data(), b.combined.pixels.data(), a.combined.pixels.size() * sizeof(glm::vec3)) == 0);
+        for (std::size_t i = 0; i < a.terms.size(); ++i) EXPECT_EQ(a.terms[i].pixels, b.terms[i].pixels) << a.terms[i].name;
     }
 }
 
