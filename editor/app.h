@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace shadelab::editor {
 
@@ -15,6 +16,8 @@ struct AppOptions {
     std::filesystem::path dump_preview;
     std::filesystem::path dump_layout;
     int window_width = 0, window_height = 0;  // --size WxH; 0: the saved size
+    std::string view = "combined";  // --view NAME: what the preview shows at start (view_name, core/render/term_view.h)
+    bool histogram = false;         // --histogram: show the histogram at start
     std::filesystem::path frame_log;  // --frame-log FILE: a line per drawn frame (editor/frame_log.h)
 };
 

@@ -33,6 +33,11 @@ Editor::Editor(const AppOptions& options)
         }
     }
     panels_.preview.wireframe = settings.wireframe;
+    if (const std::optional<ViewSpec> view = parse_view(options_.view)) {
+        panels_.view.view = *view;
+        panels_.view.light = view->term.light;
+    }
+    panels_.view.histogram = options_.histogram;
     session_.refresh_library();
     if (!options_.preset.empty()) {
         open_preset(options_.preset);
@@ -97,6 +102,7 @@ void Editor::draw() {
     panels_.layout.clear();
     panels_.panel.layout = options_.dump_layout.empty() ? nullptr : &panels_.layout;
     run_command(ui::shortcut_command());
+    run_view_key(ui::view_shortcut());
 
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     draw_menu_bar();

@@ -74,6 +74,7 @@ private:
     void submit_render();
     void receive_render();
     void update_probe();
+    void run_view_key(const ui::ViewKey& key);
     void log_frame(std::chrono::steady_clock::time_point frame_start);
 
     // editor_side.cpp

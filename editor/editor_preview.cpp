@@ -2,6 +2,7 @@
 // takes back, and the pixel probe under the mouse.
 #include "editor/editor.h"
 
+#include "ui/view_panel.h"
 #include "ui/widgets.h"
 
 #include <imgui.h>
@@ -21,6 +22,9 @@ void Editor::draw_preview(float left, float top, float right, float bottom) {
         ImGui::Checkbox("wireframe", &preview.wireframe);
         ui::tooltip("Overlay the mesh's front-facing polygons, to see Gouraud's artifacts against the mesh.");
         ImGui::SameLine();
+        Model& edited = session_.document().model();
+        ui::view_switch(panels_.view, edited.scene);
+        ImGui::SameLine();
         ImGui::TextDisabled("left-drag: orbit   wheel: zoom   right-drag: move light %d", panels_.lights.selected + 1);
         ui::PreviewImage image;
         if (const PreviewTexture* texture = view_.texture.get(); texture && texture->id()) {
@@ -31,9 +35,21 @@ void Editor::draw_preview(float left, float top, float right, float bottom) {
             image.image_height = texture->image_height();
         }
         if (view_.shown && view_.shown->request.compare) image.split = view_.shown->request.split;
+        // The legend and the histogram of the image shown, in a strip under it.
+        const std::optional<Legend>* legend = view_.shown ? &view_.shown->legend : nullptr;
+        const std::optional<Histogram>* histogram = view_.shown ? &view_.shown->histogram : nullptr;
+        const bool strip_legend = legend && legend->has_value();
+        const bool strip_histogram = histogram && histogram->has_value() && panels_.view.histogram;
+        preview.reserve_bottom = ui::view_strip_height(strip_legend, strip_histogram);
+        const ImVec2 region = ImGui::GetCursorScreenPos();
+        const float region_h = ImGui::GetContentRegionAvail().y;
         Model& model = session_.document().model();
         ui::preview_panel(panels_.panel, model.scene, image, preview, panels_.lights.selected,
                           preview.wireframe ? view_.meshes.get(model.scene.mesh, session_.log()) : nullptr);
+        if (preview.reserve_bottom > 0.0f) {
+            ImGui::SetCursorScreenPos(ImVec2(region.x, region.y + region_h - preview.reserve_bottom + 4.0f));
+            ui::view_strip(strip_legend ? *legend : std::nullopt, strip_histogram ? *histogram : std::nullopt);
+        }
     }
     ImGui::End();
     ImGui::PopStyleVar();
@@ -44,6 +60,8 @@ RenderRequest Editor::make_request() const {
     RenderRequest request;
     request.model = session_.document().model();
     request.interactive = ImGui::IsAnyItemActive();
+    request.view = fit_view(panels_.view.view, request.model.scene.lights.size());
+    request.histogram = panels_.view.histogram;
     const ui::CompareState& compare = panels_.compare;
     if (compare.mode != ui::CompareState::Mode::off) {
         Model right = request.model;
@@ -71,7 +89,8 @@ void Editor::submit_render() {
     if (!view_.worker) return;
     RenderRequest request = make_request();
     const std::optional<RenderRequest>& last = view_.last_request;
-    const bool same = last && last->model == request.model && last->compare == request.compare && last->split == request.split;
+    const bool same = last && last->model == request.model && last->compare == request.compare && last->split == request.split &&
+                      last->view == request.view && last->histogram == request.histogram;
     // Nothing changed: nothing is rendered. A drag that ends asks for the full image.
     if (same && !(last->interactive && !request.interactive)) return;
     view_.worker->submit(request);
@@ -115,6 +134,18 @@ void Editor::update_probe() {
         view_.probe = probe_pixel(probed.material, probed.scene, *mesh, view_.probed_pixel->x, view_.probed_pixel->y);
     else
         view_.probe.reset();
+}
+
+void Editor::run_view_key(const ui::ViewKey& key) {
+    const std::size_t lights = session_.document().model().scene.lights.size();
+    switch (key.action) {
+        case ui::ViewKey::Action::none: return;
+        case ui::ViewKey::Action::view: ui::choose_view(panels_.view, key.choice); break;
+        case ui::ViewKey::Action::previous_light: ui::step_view_light(panels_.view, -1, lights); break;
+        case ui::ViewKey::Action::next_light: ui::step_view_light(panels_.view, 1, lights); break;
+        case ui::ViewKey::Action::histogram: panels_.view.histogram = !panels_.view.histogram; break;
+    }
+    loop_.frames_owed = std::max(loop_.frames_owed, 1);
 }
 
 void Editor::log_frame(std::chrono::steady_clock::time_point frame_start) {

@@ -15,6 +15,7 @@
 #include "ui/panels.h"
 #include "ui/presets_panel.h"
 #include "ui/shortcuts.h"
+#include "ui/view_panel.h"
 
 #include <glm/vec2.hpp>
 
@@ -60,6 +61,7 @@ struct PanelStates {
     ui::LightsPanelState lights;
     ui::RenderPanelState render;
     ui::PreviewState preview;
+    ui::ViewState view;  // the preview's view switch
     ui::CompareState compare;
     ui::PresetsPanelState presets;
     ui::ExportPanelState export_;

@@ -6,6 +6,7 @@
 
 #ifdef SHADELAB_HAS_GUI
 #include "core/library/preset_library.h"
+#include "core/render/term_view.h"
 #include "editor/app.h"
 #include "editor/cli/conventions.h"
 #include "editor/cli/editor_input.h"
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
     app.add_option("--frames", editor.frames, "Editor: with --screenshot, draw at least N frames first")->check(CLI::Range(1, 100000));
     app.add_option("--size", size, "Editor: the window size, WIDTHxHEIGHT");
     app.add_option("--frame-log", editor.frame_log, "Editor: write a line per drawn frame to FILE (the render serial submitted and shown)");
+    app.add_option("--view", editor.view,
+                   "Editor: what the preview shows: combined (the default), ambient, diffuse, specular, emission, light<i>, "
+                   "n_dot_l<i>, spec_cos<i>, f_att<i>, spot<i>, normal or overflow (i: a 0-based light index)");
+    app.add_flag("--histogram", editor.histogram, "Editor: show the histogram of the preview's R, G, B under it");
     add_verbosity_flags(app, verbosity);
     // Test hooks (with --screenshot): the preview texture's pixels, the widgets' rectangles.
     app.add_option("--dump-preview", editor.dump_preview)->group("");
@@ -55,6 +60,12 @@ int main(int argc, char** argv) {
 #ifdef SHADELAB_HAS_GUI
     if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &editor.window_width, &editor.window_height) != 2) {
         std::cerr << "shadelab: --size: expected WIDTHxHEIGHT, got \"" << size << "\"\n";
+        return kExitBadInput;
+    }
+    if (!shadelab::parse_view(editor.view)) {
+        std::cerr << "shadelab: --view: unknown view \"" << editor.view
+                  << "\" (combined, ambient, diffuse, specular, emission, light0, n_dot_l0, spec_cos0, f_att0, spot0, normal, "
+                     "overflow)\n";
         return kExitBadInput;
     }
     if (!file.empty()) {

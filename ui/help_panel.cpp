@@ -1,5 +1,6 @@
 // Help (F1): the shortcuts and the equations the renderer evaluates.
 #include "ui/panels.h"
+#include "ui/shortcuts.h"
 
 namespace shadelab::ui {
 
@@ -27,6 +28,13 @@ void help_contents() {
             ImGui::TextUnformatted(k[0]);
             ImGui::TableSetColumnIndex(1);
             ImGui::TextUnformatted(k[1]);
+        }
+        for (const ShortcutRow& row : view_shortcut_rows()) {
+            ImGui::TableNextRow();
+            ImGui::TableSetColumnIndex(0);
+            ImGui::TextUnformatted(row.keys);
+            ImGui::TableSetColumnIndex(1);
+            ImGui::TextUnformatted(row.what);
         }
         ImGui::EndTable();
     }

@@ -49,6 +49,7 @@ struct PreviewState {
     bool wireframe = false;
     std::optional<glm::ivec2> hovered;  // the full-resolution pixel under the mouse
     ImVec2 image_min{}, image_max{};    // where the image was drawn, screen pixels
+    float reserve_bottom = 0.0f;        // height left free under the image (the view strip)
 };
 
 // Preview: the image fitted to the panel keeping its aspect; left-drag

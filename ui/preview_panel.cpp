@@ -79,7 +79,8 @@ void draw_wireframe(ImDrawList* draw, const Mesh& mesh, const Scene& scene, ImVe
 
 void preview_panel(PanelContext& ctx, Scene& scene, const PreviewImage& image, PreviewState& state, int selected_light,
                    const Mesh* mesh) {
-    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    avail.y = std::max(1.0f, avail.y - state.reserve_bottom);
     const float image_w = float(image.image_width > 0 ? image.image_width : scene.render.width);
     const float image_h = float(image.image_height > 0 ? image.image_height : scene.render.height);
     const float scale = std::max(1e-3f, std::min(avail.x / image_w, avail.y / image_h));

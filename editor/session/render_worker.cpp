@@ -1,9 +1,9 @@
 #include "editor/session/render_worker.h"
 
 #include "core/formats/mesh_source.h"
-#include "core/render/display.h"
 #include "core/render/renderer.h"
 #include "core/render/thread_pool.h"
+#include "editor/session/view_render.h"
 
 #include <algorithm>
 #include <chrono>
@@ -151,17 +151,7 @@ RenderResult RenderWorker::render(Renderer& renderer, const RenderRequest& reque
         result.rgb.resize(std::size_t(width) * height * 3);
 
         const auto start = std::chrono::steady_clock::now();
-        const int sides = request.compare ? 2 : 1;
-        const int split_x = request.compare ? std::clamp(int(request.split * width + 0.5f), 0, width) : width;
-        for (int side = 0; side < sides; ++side) {
-            const Model& model = side == 0 ? request.model : *request.compare;
-            Scene sized = model.scene;
-            sized.render.width = width;
-            sized.render.height = height;
-            const Image& radiance = renderer.render(model.material, sized, *mesh_);
-            const int x0 = side == 0 ? 0 : split_x, x1 = side == 0 ? split_x : width;
-            result.display_scale[side] = write_display_bytes(radiance, sized.render.overflow, x0, x1, result.rgb);
-        }
+        render_view(renderer, *mesh_, request, width, height, result);
         result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     } catch (const std::exception& e) {
         result.error = e.what();

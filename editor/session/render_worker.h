@@ -29,6 +29,9 @@
 #pragma once
 
 #include "core/model/mesh.h"
+#include "core/render/colour_map.h"
+#include "core/render/histogram.h"
+#include "core/render/term_view.h"
 #include "editor/session/document.h"
 
 #include <condition_variable>
@@ -53,6 +56,10 @@ struct RenderRequest {
     std::optional<Model> compare;
     float split = 0.5f;
     bool interactive = false;  // the user is still dragging: no full image after a coarse one
+    // What the preview shows. Only a term view renders terms (render_terms); the
+    // combined view is Renderer::render alone, as it costs nothing extra.
+    ViewSpec view;
+    bool histogram = false;  // count the shown image's channels (RenderResult::histogram)
 };
 
 struct RenderResult {
@@ -65,6 +72,9 @@ struct RenderResult {
     float display_scale[2] = {1.0f, 1.0f};
     double milliseconds = 0.0;     // render time of this image (both sides)
     std::size_t triangles = 0;
+    std::optional<Legend> legend;        // the false-colour views' (both sides share it)
+    std::optional<Histogram> histogram;  // when asked: of the radiance the view shows, or of
+                                         // the combined radiance under a false-colour view
     std::string error;             // non-empty when the request could not be rendered
     RenderRequest request;         // what was rendered
 };

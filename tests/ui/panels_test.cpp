@@ -5,6 +5,7 @@
 
 #include "editor/session/document.h"
 #include "ui/shortcuts.h"
+#include "ui/view_panel.h"
 #include "ui/panels.h"
 
 #include <GLFW/glfw3.h>
@@ -288,6 +289,37 @@ TEST(Shortcuts, CtrlZUndoesCtrlShiftZAndCtrlYRedo) {
     EXPECT_EQ(press(GLFW_KEY_Q, true, false), ui::Command::quit);
     EXPECT_EQ(press(GLFW_KEY_F1, false, false), ui::Command::help);
     EXPECT_EQ(press(GLFW_KEY_Z, false, false), ui::Command::none);
+}
+
+TEST(Shortcuts, ViewKeysPickTheViewsInTheSwitchsOrder) {
+    HeadlessImGui imgui;
+    ImGuiIO& io = ImGui::GetIO();
+    const auto press = [&](int key, bool ctrl) {
+        ui::ViewKey view;
+        io.KeyCtrl = ctrl;
+        io.KeysDown[key] = true;
+        imgui.frame([&] { view = ui::view_shortcut(); });
+        io.KeysDown[key] = false;
+        io.KeyCtrl = false;
+        imgui.frame([] {});
+        return view;
+    };
+    ui::ViewState state;
+    const ui::ViewKey three = press(GLFW_KEY_3, false);
+    ASSERT_EQ(three.action, ui::ViewKey::Action::view);
+    ui::choose_view(state, three.choice);
+    EXPECT_EQ(state.view, (ViewSpec{ViewKind::term, {TermKind::diffuse, 0}}));
+    const ui::ViewKey seven = press(GLFW_KEY_7, false);
+    state.light = 1;
+    ui::choose_view(state, seven.choice);
+    EXPECT_EQ(state.view, (ViewSpec{ViewKind::term, {TermKind::n_dot_l, 1}}));
+    ui::step_view_light(state, 5, 3);  // stays within the three lights
+    EXPECT_EQ(state.view.term.light, 2u);
+    EXPECT_EQ(press(GLFW_KEY_O, false).choice, 11u);
+    EXPECT_EQ(press(GLFW_KEY_1, false).choice, 0u);
+    EXPECT_EQ(press(GLFW_KEY_H, false).action, ui::ViewKey::Action::histogram);
+    EXPECT_EQ(press(GLFW_KEY_RIGHT_BRACKET, false).action, ui::ViewKey::Action::next_light);
+    EXPECT_EQ(press(GLFW_KEY_3, true).action, ui::ViewKey::Action::none) << "Ctrl+3 is not a view key";
 }
 
 }  // namespace
