@@ -26,8 +26,8 @@ protected:
         if (!have("xvfb-run") || !have("xdotool") || !have("import"))
             GTEST_SKIP() << "needs xvfb-run, xdotool and ImageMagick's import (make test installs them)";
         preset = dir.write("bright.json", R"({"shadelab": 1, "name": "Bright",
-            "material": {"ka": [0.1, 0.0, 0.0], "kd": [0.9, 0.5, 0.2], "ks": [0.8, 0.8, 0.8], "shininess": 20},
-            "scene": {"render": {"width": 256, "height": 256}, "mesh": {"shape": "sphere", "stacks": 24, "slices": 48}}})");
+            "material": {"ka": [0.4, 0.3, 0.3], "kd": [0.9, 0.5, 0.2], "ks": [0.8, 0.8, 0.8], "shininess": 20},
+            "scene": {"ambient": [0.5, 0.5, 0.5], "render": {"width": 256, "height": 256}, "mesh": {"shape": "sphere", "stacks": 24, "slices": 48}}})");
         Model model;
         apply_preset(load_preset(preset), model);
         Renderer renderer;
@@ -73,8 +73,9 @@ TEST_F(ViewsUnderXvfb, KeyThreeSwitchesARunningEditorToTheDiffuseView) {
     ASSERT_EQ(run_in_xvfb(dir, script.str()), 0) << read_file(dir.path("log"));
     const Image before = read_image(dir.path("before.png")), after = read_image(dir.path("after.png"));
     int compared = 0, changed = 0;
-    for (float v = 0.3f; v <= 0.7f; v += 0.1f)
-        for (float u = 0.3f; u <= 0.7f; u += 0.1f) {
+    for (int j = 3; j <= 7; ++j)
+        for (int i = 3; i <= 7; ++i) {
+            const float u = i / 10.0f, v = j / 10.0f;
             const int sx = int(r.x0 + u * (r.x1 - r.x0)), sy = int(r.y0 + v * (r.y1 - r.y0));
             const int px = int(u * 256), py = int(v * 256);
             for (int c = 0; c < 3; ++c) {
@@ -84,7 +85,8 @@ TEST_F(ViewsUnderXvfb, KeyThreeSwitchesARunningEditorToTheDiffuseView) {
             ++compared;
         }
     EXPECT_GT(compared, 20);
-    EXPECT_GT(changed, 5) << "the combined image has ambient and specular; the diffuse view has not";
+    // The combined image has an ambient of 0.5 ka (about 50 of 255) everywhere; the diffuse view has not.
+    EXPECT_GT(changed, 25) << "the combined image has ambient and specular; the diffuse view has not";
 }
 
 }  // namespace
