@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace shadelab::editor {
 namespace {
@@ -151,6 +152,39 @@ TEST(ViewRender, APerLightViewOfAMissingLightShowsTheLastLightOrTheCombinedImage
     const RenderResult none = render(m, {ViewKind::term, {TermKind::n_dot_l, 0}});
     EXPECT_EQ(none.request.view, ViewSpec{});
     EXPECT_FALSE(none.legend);
+}
+
+TEST(ViewRender, InACompareSplitBothSidesShowTheViewUnderOneLegend) {
+    Model left = bright_model(), right = bright_model();
+    // Without the cap and with c1 = 0.25 the right side's f_att reaches 1 / (0.25 + ...) > 1.
+    right.scene.render.attenuation_limit = false;
+    for (Light& light : right.scene.lights) light.attenuation.c1 = 0.25;
+    RenderWorker worker({}, 0, 1e9);
+    worker.submit({left, right, 0.5f, false, ViewSpec{ViewKind::term, {TermKind::f_att, 0}}, false});
+    worker.wait_idle();
+    const std::optional<RenderResult> r = worker.take();
+    ASSERT_TRUE(r);
+    ASSERT_TRUE(r->error.empty()) << r->error;
+    const TermRender a = headless_terms(left, {TermKind::f_att, 0}), b = headless_terms(right, {TermKind::f_att, 0});
+    float largest = 0.0f;
+    for (float v : b.terms.front().pixels) largest = std::max(largest, v);
+    ASSERT_GT(largest, 1.0f);
+    ASSERT_TRUE(r->legend);
+    EXPECT_FLOAT_EQ(r->legend->hi, largest) << "the legend spans both sides";
+    // Each side's pixels are its own f_att under that one legend: the left side's
+    // capped f_att (at most 1) is below the legend's end, the right's reaches it.
+    const int width = 48, split = 24;
+    int left_end = 0, right_end = 0;
+    const glm::vec3 end = colour_map(ColourMap::viridis, 1.0f);
+    for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = std::size_t(y) * width + x;
+            const bool at_end = std::abs(r->rgb[3 * i] - end.r * 255.0f) < 1.0f && std::abs(r->rgb[3 * i + 1] - end.g * 255.0f) < 1.0f;
+            if (x < split && a.covered[i]) left_end += at_end;
+            if (x >= split && b.covered[i]) right_end += at_end;
+        }
+    EXPECT_EQ(left_end, 0);
+    EXPECT_GT(right_end, 0);
 }
 
 }  // namespace
