@@ -13,7 +13,7 @@
 extern "C" {
 #endif
 
-#define SHADELAB_OIIO_API_VERSION 1
+#define SHADELAB_OIIO_API_VERSION 2
 
 /* The sample types of shadelab_oiio_write's pixels. */
 enum { SHADELAB_OIIO_UINT8 = 0, SHADELAB_OIIO_UINT16 = 1, SHADELAB_OIIO_FLOAT = 2 };
@@ -43,6 +43,13 @@ typedef struct ShadelabOiioApi {
     /* Draws ASCII `text` centred on (x, y) into packed RGB float pixels. */
     int (*draw_text)(float* pixels, int width, int height, int x, int y, const char* text, int size, const char* font,
                      const float color[3], char* error, size_t error_size);
+    /* Writes `channels` float channels, named names[0..channels), to temp_path in
+     * the format `name`'s extension names (OpenEXR keeps the names). Channel c's
+     * sample at (x, y) is data[c][(y * width + x) * strides[c]], row 0 at the top:
+     * the caller's images are read in place, a row at a time. */
+    int (*write_channels)(const char* name, const char* temp_path, int width, int height, int channels,
+                          const char* const* names, const float* const* data, const int* strides, const char* preset_json,
+                          char* error, size_t error_size);
 } ShadelabOiioApi;
 
 /* The one symbol the module exports. */

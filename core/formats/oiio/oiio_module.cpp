@@ -117,7 +117,34 @@ int draw_text(float* pixels, int width, int height, int x, int y, const char* te
     return 1;
 }
 
-constexpr ShadelabOiioApi kApi = {SHADELAB_OIIO_API_VERSION, can_write, write, read, read_attribute, text_width, draw_text};
+int write_channels(const char* name, const char* temp_path, int width, int height, int channels, const char* const* names,
+                   const float* const* data, const int* strides, const char* preset_json, char* error, size_t error_size) {
+    auto out = OIIO::ImageOutput::create(name);
+    if (!out) return fail(std::string(name) + ": no image format for the file's extension", error, error_size);
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::FLOAT);
+    spec.channelnames.assign(names, names + channels);
+    if (preset_json && *preset_json) spec.attribute("shadelab:preset", preset_json);
+    spec.attribute("Software", kSoftware);
+    if (!out->open(temp_path, spec))
+        return fail(std::string(name) + ": cannot write: " + nonempty(out->geterror(), "open failed"), error, error_size);
+    // One interleaved row at a time: the whole image is never copied.
+    std::vector<float> row(static_cast<std::size_t>(width) * channels);
+    bool written = true;
+    for (int y = 0; y < height && written; ++y) {
+        for (int c = 0; c < channels; ++c) {
+            const float* source = data[c] + static_cast<std::size_t>(y) * width * strides[c];
+            for (int x = 0; x < width; ++x) row[static_cast<std::size_t>(x) * channels + c] = source[static_cast<std::size_t>(x) * strides[c]];
+        }
+        written = out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, row.data());
+    }
+    const bool closed = out->close();
+    if (!written || !closed)
+        return fail(std::string(name) + ": cannot write: " + nonempty(out->geterror(), "write failed"), error, error_size);
+    return 1;
+}
+
+constexpr ShadelabOiioApi kApi = {SHADELAB_OIIO_API_VERSION, can_write, write, read, read_attribute, text_width, draw_text,
+                                  write_channels};
 
 }  // namespace
 
