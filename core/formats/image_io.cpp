@@ -146,6 +146,50 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
     }
 }
 
+void write_channels(const std::filesystem::path& path, int width, int height, const std::vector<NamedChannel>& channels,
+                    const ImageWriteOptions& options) {
+    const std::string name = path.string();
+    if (lower_extension(path) != ".exr")
+        throw ImageIoError(name + ": only OpenEXR (.exr) keeps named channels");
+    if (is_device(path)) {
+        // Through a private file, then written in place as write_image writes a device.
+        std::error_code ec;
+        const std::filesystem::path folder = std::filesystem::temp_directory_path(ec);
+        if (ec) throw ImageIoError("no temporary folder to encode the image in: " + ec.message());
+        const std::filesystem::path temp = temporary_beside(folder / "shadelab-channels.exr");
+        write_channels(temp, width, height, channels, options);
+        std::ifstream in(temp, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::filesystem::remove(temp, ec);
+        try {
+            write_file_atomically(path, bytes);
+        } catch (const AtomicFileError& e) {
+            throw ImageIoError(e.what());
+        }
+        return;
+    }
+    const ShadelabOiioApi& oiio = oiio_for(path, "write");
+    std::vector<const char*> names;
+    std::vector<const float*> data;
+    std::vector<int> strides;
+    for (const NamedChannel& channel : channels) {
+        names.push_back(channel.name.c_str());
+        data.push_back(channel.data);
+        strides.push_back(channel.stride);
+    }
+    try {
+        AtomicFile file(path);
+        Message message;
+        if (!oiio.write_channels(name.c_str(), file.temp_path().c_str(), width, height, static_cast<int>(channels.size()),
+                                 names.data(), data.data(), strides.data(), options.preset_json.c_str(), message.text,
+                                 sizeof message.text))
+            throw ImageIoError(message.text);
+        file.commit();
+    } catch (const AtomicFileError& e) {
+        throw ImageIoError(e.what());
+    }
+}
+
 namespace {
 
 // Samples of `channels` per pixel to RGB: grey fills all three, alpha is dropped.

@@ -40,6 +40,20 @@ struct ImageWriteOptions {
 // Throws ImageIoError.
 void write_image(const std::filesystem::path& path, const Image& image, const ImageWriteOptions& options = {});
 
+// One named float channel of a multi-channel file, read where it lies: the sample
+// at (x, y) is data[(y * width + x) * stride], row 0 at the top.
+struct NamedChannel {
+    std::string name;  // OpenEXR's layer.channel: "R", "ambient.R", "n_dot_l0.Y"
+    const float* data = nullptr;
+    int stride = 1;
+};
+
+// Writes float channels under their names, as one OpenEXR file (docs/cli.md, --aov),
+// atomically as write_image does, with options.preset_json in the metadata. Only
+// .exr keeps the names; any other extension is an ImageIoError. Throws ImageIoError.
+void write_channels(const std::filesystem::path& path, int width, int height, const std::vector<NamedChannel>& channels,
+                    const ImageWriteOptions& options = {});
+
 // Reads PNG, and any format OpenImageIO reads, as floats in the file's own scale
 // (8-bit 255 reads as 1.0). Throws ImageIoError.
 Image read_image(const std::filesystem::path& path);
