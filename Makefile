@@ -12,8 +12,9 @@ PACKAGES := build-essential cmake ninja-build pkg-config \
   libtinygltf-dev libtinyobjloader-dev libimgui-dev libglfw3-dev libgl-dev fonts-dejavu-core \
   help2man pybind11-dev python3-dev python3-numpy
 # The tests: GoogleTest, Xvfb and its drivers, clang for libFuzzer, man for the man
-# pages, dpkg-shlibdeps (dpkg-dev) for the package test.
-TEST_PACKAGES := libgtest-dev libosmesa6-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev python3-pytest python3-distributed
+# pages, dpkg-shlibdeps (dpkg-dev) for the package test, OpenImageIO's oiiotool and Python
+# bindings to read --aov's EXR channels by name, independently of Shadelab's writer.
+TEST_PACKAGES := libgtest-dev libosmesa6-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev python3-pytest python3-distributed openimageio-tools python3-openimageio
 # bench/: Google Benchmark and OSMesa (the llvmpipe reference).
 BENCH_PACKAGES := libbenchmark-dev libosmesa6-dev time
 # make deb: dpkg-shlibdeps (dpkg-dev) computes Depends; lintian checks the package.

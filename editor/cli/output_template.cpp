@@ -7,7 +7,7 @@ namespace shadelab {
 const std::vector<std::string_view>& template_placeholders() {
     static const std::vector<std::string_view> names{
         "name", "preset", "index", "frame", "shading", "specular_model", "viewer",
-        "overflow", "mesh", "width", "height"};
+        "overflow", "mesh", "width", "height", "aov"};
     return names;
 }
 

@@ -6,6 +6,8 @@
 #include "core/formats/mesh_source.h"
 #include "core/model/orbit.h"
 #include "core/render/renderer.h"
+#include "core/render/terms.h"
+#include "editor/cli/render_aov.h"
 #include "core/render/thread_pool.h"
 
 #include <algorithm>
@@ -64,7 +66,8 @@ struct OverBudget : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-void check_memory(const PlannedPreset& planned, const Scene& scene, ThreadPool* pool, std::uint64_t budget) {
+void check_memory(const PlannedPreset& planned, const Scene& scene, ThreadPool* pool, std::uint64_t budget,
+                  const TermRequest& terms) {
     std::uint64_t file_bytes = 0;
     if (scene.mesh.shape == MeshShape::file) {
         std::error_code ec;
@@ -73,7 +76,9 @@ void check_memory(const PlannedPreset& planned, const Scene& scene, ThreadPool* 
         file_bytes = std::filesystem::file_size(found, ec);
         if (ec) file_bytes = 0;  // a missing mesh is the loader's message
     }
-    const RenderMemory need = estimate_render_memory(scene, pool ? pool->size() : 1, file_bytes);
+    const std::size_t workers = pool ? pool->size() : 1;
+    const RenderMemory need = terms.terms.empty() ? estimate_render_memory(scene, workers, file_bytes)
+                                                  : estimate_term_render_memory(scene, terms, workers, file_bytes);
     if (need.total() > budget)
         throw OverBudget(planned.source + ": the render needs about " + byte_size_text(need.total()) + " (" +
                          std::to_string(scene.render.width) + "x" + std::to_string(scene.render.height) + ", " +
@@ -82,12 +87,76 @@ void check_memory(const PlannedPreset& planned, const Scene& scene, ThreadPool* 
                          " (docs/reliability.md)");
 }
 
+// --aov: one term render, written as one multi-channel EXR or one file per term
+// (docs/cli.md). The EXR holds radiance, as a plain .exr render does, so the
+// terms add up to its R, G, B; 8-bit files hold term_display_image's values.
+void run_aov_job(const RenderPlan& plan, const RenderJob& job, const BatchSettings& settings, ThreadPool* pool,
+                 JobResult& result) {
+    const PlannedPreset& planned = plan.presets[job.preset];
+    Preset preset = planned.preset;
+    Scene& scene = preset.scene ? *preset.scene : preset.scene.emplace();
+    if (job.frame) scene.camera = turntable_camera(scene.camera, *job.frame, settings.turntable_frames);
+    const Material material = preset.material.value_or(Material{});
+    check_memory(planned, scene, pool, settings.max_memory, plan.aov);
+    const Mesh mesh = build_mesh(scene.mesh, std::filesystem::path(planned.source).parent_path(), &result.warnings);
+    std::vector<double> repeat_ms(static_cast<std::size_t>(settings.repeat), 0.0);
+    TermRender render;
+    {
+        Renderer renderer(pool);  // gone, with its depth buffer, before the files are written
+        for (double& ms : repeat_ms) {
+            const auto render_start = std::chrono::steady_clock::now();
+            render = render_terms(renderer, material, scene, mesh, plan.aov);
+            ms += since(render_start);
+        }
+    }
+    std::nth_element(repeat_ms.begin(), repeat_ms.begin() + repeat_ms.size() / 2, repeat_ms.end());
+    result.median_render_ms = repeat_ms[repeat_ms.size() / 2];
+    result.triangles = mesh.triangle_count();
+    result.rendered_pixels = static_cast<long long>(render.width) * render.height;
+    result.width = render.width;
+    result.height = render.height;
+    if (job.output.empty()) return;
+
+    ImageWriteOptions options;
+    options.bits = settings.bits;
+    options.preset_json = format_preset(preset);
+    create_folders(job);
+    if (!plan.aov_files) {
+        write_channels(job.output, render.width, render.height, exr_channels(render), options);
+        result.files.push_back(job.output.string());
+        return;
+    }
+    for (const auto& [name, path] : job.aov_outputs) {
+        RenderJob folders = job;
+        folders.output = path;
+        create_folders(folders);
+        const bool floating = is_float_format(path);
+        if (settings.bits == 16 && !floating && !supports_16_bits(path) && result.files.empty())
+            result.warnings.push_back(path.extension().string() + " stores 8 bits per channel; --bits 16 ignored");
+        if (name == kCombinedAov) {
+            write_image(path, floating ? render.combined : apply_overflow(render.combined, scene.render.overflow), options);
+        } else {
+            const TermImage& term = *std::find_if(render.terms.begin(), render.terms.end(),
+                                                  [&, n = name](const TermImage& t) { return t.name == n; });
+            write_image(path, floating ? term_radiance_image(render, term) : term_display_image(render, term, scene.render.overflow),
+                        options);
+        }
+        result.files.push_back(path.string());
+    }
+}
+
 JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSettings& settings, ThreadPool* pool) {
     const auto start = std::chrono::steady_clock::now();
     const PlannedPreset& planned = plan.presets[job.preset];
     JobResult result;
     result.warnings = planned.warnings;
     try {
+        if (!plan.aov.terms.empty()) {
+            run_aov_job(plan, job, settings, pool, result);
+            result.ok = true;
+            result.milliseconds = since(start);
+            return result;
+        }
         std::vector<const Preset*> sources;
         if (planned.variants.empty()) sources.push_back(&planned.preset);
         for (const Preset& v : planned.variants) sources.push_back(&v);
@@ -101,7 +170,7 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
             Scene& scene = v.preset.scene ? *v.preset.scene : v.preset.scene.emplace();
             if (job.frame) scene.camera = turntable_camera(scene.camera, *job.frame, settings.turntable_frames);
             const Material material = v.preset.material.value_or(Material{});
-            check_memory(planned, scene, pool, settings.max_memory);
+            check_memory(planned, scene, pool, settings.max_memory, plan.aov);
             // A glTF mesh ("shape": "file") is relative to the preset's folder (docs/gltf.md).
             const Mesh mesh = build_mesh(scene.mesh, std::filesystem::path(planned.source).parent_path(), &result.warnings);
             for (double& ms : repeat_ms) {

@@ -36,6 +36,7 @@ struct JobResult {
     std::vector<std::string> warnings;
     Image sheet_cell;                  // when BatchSettings::keep_for_sheet
     std::vector<char> stdout_bytes;    // the encoded image of a "-" output
+    std::vector<std::string> files;    // --aov: every file written (the .exr, or each term's)
 };
 
 // Called once per job as soon as it finishes, from whichever thread ran it.

@@ -1,7 +1,7 @@
 // shadelab render: presets to images, headless, one or thousands at a time.
 // The pieces: render_options (the command line), render_plan (inputs,
 // overrides, output names), render_batch (rendering and writing in parallel),
-// render_progress (what the user sees), core/contact_sheet (the grids).
+// render_progress (what the user sees), render_aov (--aov), core/contact_sheet (the grids).
 #include "editor/cli/commands.h"
 
 #include "core/formats/bounded_read.h"

@@ -31,7 +31,8 @@ Outputs:
   -o TEMPLATE        many presets: placeholders {name} (file stem), {preset}
                      (preset name), {index}, {frame}, {shading},
                      {specular_model}, {viewer}, {overflow}, {mesh}, {width},
-                     {height}; the result never leaves the template's folder
+                     {height}, {aov} (--aov's term, or combined); the result
+                     never leaves the template's folder
   --out-dir DIR      outputs go into DIR, named by -o (default {name}.png);
                      DIR and a template's folders are created
   -o -               the image on standard output (--format picks the format)
@@ -48,6 +49,8 @@ Examples:
   shadelab render presets/*.json --contact-sheet sheet.png --columns 6 --size 128
   shadelab render gold -o compare.png --compare shading=flat,gouraud,phong
   shadelab render gold -o "spin/{name}_{frame}.png" --turntable 36
+  shadelab render gold -o gold.exr --aov ambient,diffuse,specular,emission
+  shadelab render gold -o "terms/gold_{aov}.png" --aov diffuse,specular,n_dot_l0
   shadelab render presets/*.json --out-dir thumbs --shard 2/8 --json
   shadelab render gold -o /dev/null --repeat 50 --stats
 
@@ -99,6 +102,10 @@ void add_render_options(CLI::App& c, RenderRequest& r) {
         ->check([](const std::string& text) {
             return parse_byte_size(text) ? std::string() : "expected a size such as 4G, 512M or 100000K, got " + text;
         });
+    c.add_option("--aov", r.aov,
+                 "TERMS: also write the equation's terms as images, e.g. ambient,diffuse,specular,emission "
+                 "(also global_ambient, normal, light<i>, n_dot_l<i>, spec_cos<i>, f_att<i>, spot<i>): one multi-channel "
+                 ".exr, or one file per term where -o holds {aov}");
     c.add_option("--turntable", r.turntable, "Render N frames orbiting the camera around its target, numbered {frame}")
         ->check(CLI::Range(1, 100000));
 }

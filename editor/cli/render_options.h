@@ -32,6 +32,7 @@ struct RenderRequest {
     int columns = 0;                  // 0: about square
     std::string compare;              // "FIELD=A,B,C"
     int turntable = 0;                // frames; 0: none
+    std::string aov;                  // --aov TERMS: comma-separated term names (render_aov.h)
     std::string max_memory = "8G";    // --max-memory: the budget of one render (docs/reliability.md)
 };
 

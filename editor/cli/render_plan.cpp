@@ -3,6 +3,7 @@
 #include "core/model/enum_names.h"
 #include "core/formats/image_io.h"
 #include "editor/cli/output_template.h"
+#include "editor/cli/render_aov.h"
 #include "core/formats/preset_overrides.h"
 #include "editor/cli/shard.h"
 
@@ -131,6 +132,26 @@ RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text) {
                 throw UsageError("-o " + pattern->text() + ": no image format for the extension '" +
                                  probe.extension().string() + "' (try .png, .exr, .tif, .jpg, .hdr)");
         }
+        if (!r.aov.empty()) {
+            plan.aov = parse_aov_list(r.aov);
+            if (to_stdout) throw UsageError("--aov writes several images; -o - takes one (write -o FILE.exr)");
+            if (!compare.empty()) throw UsageError("--aov and --compare cannot go together: render each variant with --set");
+            if (!r.contact_sheet.empty()) throw UsageError("--aov and --contact-sheet cannot go together");
+            if (!pattern) throw UsageError("--aov needs -o FILE.exr (one multi-channel file) or -o TEMPLATE with {aov}");
+            plan.aov_files = pattern->uses("aov");
+            const std::string text = pattern->text();
+            const std::string ext = std::filesystem::path(text).extension().string();
+            if (!plan.aov_files && ext != ".exr" && ext != ".EXR") {
+                const std::size_t dot = text.rfind('.'), slash = text.rfind('/');
+                const bool has_ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+                const std::string example = has_ext ? text.substr(0, dot) + "_{aov}" + text.substr(dot) : text + "_{aov}";
+                throw UsageError("-o " + text + ": --aov writes one " + (ext.empty() ? std::string("image") : ext) +
+                                 " file per term, named by {aov}: write -o " + example +
+                                 " (or -o FILE.exr for one multi-channel file)");
+            }
+        } else if (pattern && pattern->uses("aov")) {
+            throw UsageError("-o " + pattern->text() + ": {aov} names the terms of --aov; give --aov TERMS or drop {aov}");
+        }
         if (to_stdout && !can_write_format("x." + r.format))
             throw UsageError("--format " + r.format + ": no image format by that name (try png, exr, tif, jpg, hdr)");
         if (!r.contact_sheet.empty()) {
@@ -165,6 +186,10 @@ RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text) {
                 plan.bad_inputs.push_back({planned.source, e.what()});
                 continue;
             }
+            if (const std::string lights = check_aov_lights(plan.aov, planned.preset.scene.value_or(Scene{})); !lights.empty()) {
+                plan.bad_inputs.push_back({planned.source, planned.source + ": " + lights});
+                continue;
+            }
             planned.stem = input == "-" ? sanitize_component(planned.preset.name.empty() ? "stdin" : planned.preset.name)
                                         : std::filesystem::path(input).stem().string();
             const Scene scene = planned.preset.scene.value_or(Scene{});
@@ -193,6 +218,7 @@ RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text) {
                 if (to_stdout) {
                     job.output = "-";
                 } else if (pattern) {
+                    if (plan.aov_files) values["aov"] = kCombinedAov;
                     try {
                         job.output = r.out_dir.empty() ? pattern->expand(values) : pattern->expand_in(values, r.out_dir);
                         job.root = r.out_dir.empty() ? pattern->literal_folder() : std::filesystem::path(r.out_dir);
@@ -206,6 +232,21 @@ RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text) {
                         throw UsageError(job.output.string() + ": both " + it->second + " and " + planned.source +
                                          (frames > 0 ? " (frame " + std::to_string(f) + ")" : std::string()) +
                                          " would write this file; put {name} or {index} in the -o template");
+                    if (plan.aov_files) {
+                        job.aov_outputs.push_back({kCombinedAov, job.output});
+                        for (const TermSpec& spec : plan.aov.terms) {
+                            values["aov"] = term_name(spec);
+                            std::filesystem::path path;
+                            try {
+                                path = r.out_dir.empty() ? pattern->expand(values) : pattern->expand_in(values, r.out_dir);
+                            } catch (const TemplateError& e) {
+                                throw UsageError(e.what());
+                            }
+                            if (!claimed.emplace(std::filesystem::absolute(path).lexically_normal(), planned.source).second)
+                                throw UsageError(path.string() + ": two outputs would write this file");
+                            job.aov_outputs.push_back({values["aov"], path});
+                        }
+                    }
                 }
                 plan.jobs.push_back(std::move(job));
             }

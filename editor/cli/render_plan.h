@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/formats/preset_io.h"
+#include "core/render/terms.h"
 #include "editor/cli/render_options.h"
 
 #include <filesystem>
@@ -43,6 +44,8 @@ struct RenderJob {
     // folder), otherwise (a plain -o FILE) it must exist.
     std::filesystem::path root;
     bool create_root = false;
+    // --aov with {aov} in -o: each term's file, by term name ("combined" is `output`).
+    std::vector<std::pair<std::string, std::filesystem::path>> aov_outputs;
 };
 
 // An input that could not be loaded: reported, skipped, exit code 2.
@@ -58,6 +61,8 @@ struct RenderPlan {
     std::size_t input_count = 0;        // inputs in this shard
     std::filesystem::path contact_sheet;  // empty: none
     std::string compare_field;          // the --compare path as typed, for labels
+    TermRequest aov;                    // --aov: the terms, none without it
+    bool aov_files = false;             // --aov with {aov} in -o: one file per term, else one .exr
 };
 
 // Builds the plan. Throws UsageError for a mistake in the command line

@@ -49,6 +49,7 @@ void RenderReport::json_line(const std::string& input, const std::string& path, 
     if (extra.preset) line.text("preset", *extra.preset);
     if (extra.frame) line.integer("frame", *extra.frame);
     if (extra.contact_sheet) line.boolean("contact_sheet", true);
+    if (!result.files.empty()) line.texts("files", result.files);
     line.texts("warnings", result.warnings);
     std::fputs(line.str().c_str(), stdout);
     std::fflush(stdout);
