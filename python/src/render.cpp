@@ -6,6 +6,7 @@
 #include "core/formats/mesh_source.h"
 #include "core/model/fields.h"
 #include "core/render/renderer.h"
+#include "core/render/terms.h"
 #include "core/render/thread_pool.h"
 
 #include <pybind11/numpy.h>
@@ -81,11 +82,63 @@ void choose_pool(PoolChoice& choice, std::optional<int> threads) {
     else if (*threads > 1) choice.chosen = &choice.own.emplace(static_cast<unsigned>(*threads));
 }
 
-py::array_t<float> render(const PresetHandle& handle, std::optional<int> width, std::optional<int> height,
-                          std::optional<int> threads) {
+// The names of aov= as a request; "combined" adds nothing (it is always there).
+TermRequest term_request(const std::vector<std::string>& names) {
+    TermRequest request;
+    for (const std::string& name : names) {
+        if (name == "combined") continue;
+        const std::optional<TermSpec> spec = parse_term(name);
+        if (!spec)
+            throw py::value_error("render(): aov: no term named '" + name +
+                                  "' (terms: emission, ambient, diffuse, specular, global_ambient, normal, combined, and per "
+                                  "light light<i>, n_dot_l<i>, spec_cos<i>, f_att<i>, spot<i>, <i> from 0)");
+        if (std::find(request.terms.begin(), request.terms.end(), *spec) != request.terms.end())
+            throw py::value_error("render(): aov: " + name + " is named twice");
+        request.terms.push_back(*spec);
+    }
+    return request;
+}
+
+// render(aov=[...]): the term render, whose images the arrays share (no copy): one
+// capsule owns the TermRender, and every array holds it.
+py::dict render_aov(const RenderInput& input, ThreadPool* threads, const std::vector<std::string>& names) {
+    const TermRequest request = term_request(names);
+    std::vector<std::string> warnings;
+    TermRender* render = nullptr;
+    std::string error;
+    {
+        py::gil_scoped_release release;
+        try {
+            const Mesh mesh = build_mesh(input.scene.mesh, input.folder, &warnings);
+            Renderer renderer(threads);
+            render = new TermRender(render_terms(renderer, input.material, input.scene, mesh, request));
+        } catch (const TermRequestError& e) {
+            error = e.what();
+        }
+    }
+    if (!render) throw py::value_error("render(): aov: " + error);
+    py::capsule owner(render, [](void* p) { delete static_cast<TermRender*>(p); });
+    for (const std::string& w : warnings)
+        if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+    const py::ssize_t w = render->width, h = render->height, f = sizeof(float);
+    py::dict result;
+    result["combined"] = py::array_t<float>({h, w, py::ssize_t(3)}, {w * 3 * f, 3 * f, f},
+                                            reinterpret_cast<float*>(render->combined.pixels.data()), owner);
+    for (TermImage& term : render->terms) {
+        const py::ssize_t c = term.channels;
+        if (c == 1) result[py::str(term.name)] = py::array_t<float>({h, w}, {w * f, f}, term.pixels.data(), owner);
+        else result[py::str(term.name)] = py::array_t<float>({h, w, c}, {w * c * f, c * f, f}, term.pixels.data(), owner);
+    }
+    result["covered"] = py::array_t<std::uint8_t>({h, w}, {w, py::ssize_t(1)}, render->covered.data(), owner);
+    return result;
+}
+
+py::object render(const PresetHandle& handle, std::optional<int> width, std::optional<int> height,
+                  std::optional<std::vector<std::string>> aov, std::optional<int> threads) {
     const RenderInput input = render_input(handle, width, height);
     PoolChoice pools;
     choose_pool(pools, threads);
+    if (aov) return render_aov(input, pools.chosen, *aov);
     std::vector<std::string> warnings;
     Image* image = nullptr;
     {
@@ -120,7 +173,7 @@ double cpp_render_seconds(const PresetHandle& handle, std::optional<int> width, 
 
 void bind_render(py::module_& m) {
     m.def("render", &render, py::arg("preset"), py::arg("width") = py::none(), py::arg("height") = py::none(),
-          py::kw_only(), py::arg("threads") = py::none(), R"doc(
+          py::arg("aov") = py::none(), py::kw_only(), py::arg("threads") = py::none(), R"doc(
 Renders a preset with Shadelab's CPU renderer and returns its linear radiance.
 
 Returns a numpy.ndarray of float32, shape (height, width, 3), rows from the
@@ -138,8 +191,22 @@ The GIL is released while it draws, so other Python threads run meanwhile.
 A glTF mesh ("shape": "file") is found relative to the preset's file.
 ValueError for a size out of range or a mesh file that cannot be read.
 
+aov: a list of term names, as `shadelab render --aov` takes them (ambient,
+    diffuse, specular, emission, global_ambient, normal, light0, n_dot_l0,
+    spec_cos0, f_att0, spot0, ...). Then a dict is returned instead, in the
+    list's order: each term's float32 array, (height, width, 3) for colour
+    terms and the normal, (height, width) for the scalar fields, plus
+    "combined" (the radiance, (height, width, 3)) and "covered" (uint8
+    (height, width), 1 where a surface is). On covered pixels
+    ((emission + ambient) + diffuse) + specular, summed in float32 in that
+    order, equals combined exactly; elsewhere every term is 0 and combined is
+    the background. The arrays share the render's buffers (no copy).
+    ValueError for an unknown name or a light the scene does not have.
+
     image = shadelab.render(shadelab.load("gold"), 256, 256)
-    image.shape   # (256, 256, 3))doc");
+    image.shape   # (256, 256, 3)
+    terms = shadelab.render(shadelab.load("gold"), 64, 64, aov=["diffuse", "specular"])
+    terms["diffuse"].shape   # (64, 64, 3))doc");
     m.def("_cpp_render_seconds", &cpp_render_seconds, py::arg("preset"), py::arg("width") = py::none(),
           py::arg("height") = py::none(), py::arg("repeat") = 20,
           "Benchmark helper: the median seconds of the C++ work of render(), timed in C++.");
