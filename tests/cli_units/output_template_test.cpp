@@ -51,7 +51,7 @@ TEST(OutputTemplate, Errors) {
     } catch (const TemplateError& e) {
         EXPECT_EQ(std::string(e.what()),
                   "output template \"{nmae}.png\": unknown placeholder {nmae} (known: {name}, {preset}, {index}, {frame}, "
-                  "{shading}, {specular_model}, {viewer}, {overflow}, {mesh}, {width}, {height})");
+                  "{shading}, {specular_model}, {viewer}, {overflow}, {mesh}, {width}, {height}, {aov})");
     }
     EXPECT_THROW(OutputTemplate("{name.png"), TemplateError);
     EXPECT_THROW(OutputTemplate("name}.png"), TemplateError);
