@@ -7,7 +7,7 @@
 namespace shadelab::editor {
 
 struct AppOptions {
-    std::filesystem::path preset;      // --preset FILE: open it (else the last preset)
+    std::filesystem::path preset;      // --preset FILE or FILE: a preset or a glTF asset to open (else the last preset)
     std::filesystem::path screenshot;  // --screenshot OUT.png: save the window and exit
     int frames = 0;                    // --frames N: frames to draw before the screenshot
     // Test hooks: the preview texture's pixels, and each widget's rectangle,

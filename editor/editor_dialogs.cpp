@@ -94,7 +94,8 @@ void Editor::draw_dialogs() {
         case Kind::save_file: {
             const bool opening = dialogs_.shown == Kind::open;
             if (begin_modal(opening ? "Open preset" : "Save preset to a file", ImGuiWindowFlags_None)) {
-                browser.extensions = {".json"};
+                // A glTF asset opens too: its materials become presets (Session::open_gltf).
+                browser.extensions = opening ? std::vector<std::string>{".json", ".gltf", ".glb"} : std::vector<std::string>{".json"};
                 browser.must_exist = opening;
                 std::optional<std::filesystem::path> chosen = ui::file_browser(browser, ImGui::GetFontSize() * 16.0f);
                 if (!browser.error.empty()) ImGui::TextColored(ui::kErrorColour, "%s", browser.error.c_str());

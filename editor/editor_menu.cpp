@@ -13,6 +13,17 @@ void Editor::draw_menu_bar() {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("Open preset…", "Ctrl+O")) run_command(Command::open);
+        // The other materials of the glTF asset last opened (each opens as unsaved work).
+        const std::vector<Preset>& imported = session_.gltf_materials();
+        if (!imported.empty() && ImGui::BeginMenu("glTF materials")) {
+            for (std::size_t i = 0; i < imported.size(); ++i)
+                if (ImGui::MenuItem((imported[i].name + "##gltf" + std::to_string(i)).c_str()))
+                    after_unsaved_check([this, i] {
+                        session_.open_gltf_material(i);
+                        autosave_.saved = session_.document().model();
+                    });
+            ImGui::EndMenu();
+        }
         if (ImGui::MenuItem("Save", "Ctrl+S")) run_command(Command::save);
         if (ImGui::MenuItem("Save as…", "Ctrl+Shift+S")) run_command(Command::save_as);
         if (ImGui::MenuItem("Export…", "Ctrl+E")) run_command(Command::export_);

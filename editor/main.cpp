@@ -16,7 +16,8 @@
 int main(int argc, char** argv) {
     using namespace shadelab::cli;
     CLI::App app{"Shadelab " SHADELAB_VERSION ": a Phong / Blinn-Phong material editor with a CPU renderer.\n"
-                 "Without a subcommand, opens the editor (on FILE, a preset file or a library name, if given).",
+                 "Without a subcommand, opens the editor (on FILE, if given: a preset file, a library name,\n"
+                 "or a glTF asset, whose materials it imports).",
                  "shadelab"};
     app.set_version_flag("--version", std::string("shadelab ") + SHADELAB_VERSION);
     app.require_subcommand(0, 1);
@@ -32,8 +33,9 @@ int main(int argc, char** argv) {
     std::string size, file;
     Verbosity verbosity;
     bool dry_run = false;
-    app.add_option("FILE", file, "Editor: open this preset (a file or a library name)");
-    CLI::Option* preset = app.add_option("--preset", editor.preset, "Editor: open this preset")->check(CLI::ExistingFile);
+    app.add_option("FILE", file, "Editor: open this preset (a file or a library name), or the materials of a glTF asset");
+    CLI::Option* preset =
+        app.add_option("--preset", editor.preset, "Editor: open this preset file (or glTF asset)")->check(CLI::ExistingFile);
     app.add_option("--screenshot", editor.screenshot, "Editor: save the window to this PNG once the preview is rendered, then exit");
     app.add_option("--frames", editor.frames, "Editor: with --screenshot, draw at least N frames first")->check(CLI::Range(1, 100000));
     app.add_option("--size", size, "Editor: the window size, WIDTHxHEIGHT");

@@ -27,14 +27,9 @@ EditorInput editor_input(const std::string& input, const PresetLibrary& library,
         return result;
     }
     const std::string ext = lower_extension(resolved.path);
-    if (ext == ".gltf" || ext == ".glb") {
-        // The editor's document is a preset: the glTF material becomes one first.
-        result.error = input + ": the editor opens presets; make one from the glTF first: shadelab import " + input +
-                       " -o " + std::filesystem::path(input).stem().string() + ".json";
-        return result;
-    }
-    if (ext != ".json") {
-        result.error = input + ": the editor opens a preset (.json) or a library name";
+    // A glTF asset opens as its materials, imported as presets (editor/session/session.h, open_gltf).
+    if (ext != ".json" && ext != ".gltf" && ext != ".glb") {
+        result.error = input + ": the editor opens a preset (.json), a glTF asset (.gltf, .glb) or a library name";
         return result;
     }
     result.preset = resolved.path;

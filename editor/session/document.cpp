@@ -17,9 +17,9 @@ void Document::open(const Preset& preset, std::filesystem::path path) {
     unsaved_ = false;
 }
 
-void Document::restore(const Preset& preset) {
+void Document::restore(const Preset& preset, const std::string& label) {
     open(preset, {});
-    history_.front().label = "Restore autosave";
+    history_.front().label = label;
     unsaved_ = true;
 }
 

@@ -31,8 +31,10 @@ public:
     // Replaces the document with a loaded preset (a preset without a material
     // or a scene takes the defaults). The history starts again from it.
     void open(const Preset& preset, std::filesystem::path path);
-    // Opens work restored from an autosave: it has no file and counts as unsaved.
-    void restore(const Preset& preset);
+    // Opens work that has no file and counts as unsaved: restored from an
+    // autosave, or a material imported from a glTF asset. `label` names the
+    // first step of the history.
+    void restore(const Preset& preset, const std::string& label = "Restore autosave");
 
     // The live model: panels edit it directly.
     Model& model() { return model_; }

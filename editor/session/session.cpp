@@ -1,6 +1,7 @@
 #include "editor/session/session.h"
 
 #include "core/formats/atomic_file.h"
+#include "core/formats/file_kind.h"
 #include "core/formats/mesh_source.h"
 #include "core/formats/preset_io.h"
 
@@ -68,6 +69,8 @@ bool Session::reload() {
 void Session::remember(const std::filesystem::path& path) { settings_.last_preset = std::filesystem::absolute(path).string(); }
 
 bool Session::open(const std::filesystem::path& path) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".gltf" || ext == ".glb") return open_gltf(path);
     std::vector<std::string> warnings;
     try {
         const Preset preset = found_from(load_preset(path, &warnings), path);

@@ -56,9 +56,25 @@ public:
     std::vector<std::string> material_presets() const;
     void refresh_library();
 
-    // Replaces the document with the preset file. False (and an error logged)
+    // Replaces the document with the preset file, or with the first material
+    // of a glTF file (.gltf, .glb: open_gltf). False (and an error logged)
     // when it cannot be read.
     bool open(const std::filesystem::path& path);
+
+    // Opens a glTF asset as work: every material it holds becomes a preset
+    // (core/formats/preset_import.h: exact from a Shadelab export, else the
+    // inverse mapping of docs/gltf.md), listed in gltf_materials(); the first
+    // becomes the document, unsaved and without a file, named after the
+    // material. When the asset holds triangles they are the preview mesh
+    // (a `file` mesh naming the asset); without, each material keeps its own
+    // scene's mesh. False (an error logged, the document unchanged) when no
+    // material can be imported.
+    bool open_gltf(const std::filesystem::path& path);
+    // The materials of the glTF asset last opened, and the asset.
+    const std::vector<Preset>& gltf_materials() const { return gltf_materials_; }
+    const std::filesystem::path& gltf_file() const { return gltf_file_; }
+    // Replaces the document with material `index` of gltf_materials(), unsaved, as open_gltf opens the first.
+    bool open_gltf_material(std::size_t index);
 
     enum class SaveOutcome { saved, failed, needs_name, changed_on_disk };
     // Saves where the document came from: a library entry into the user's
@@ -107,6 +123,8 @@ private:
     std::vector<LibraryEntry> entries_;
     std::string library_name_;
     FileStamp disk_stamp_;  // of document_.path() when it was opened or last saved
+    std::filesystem::path gltf_file_;
+    std::vector<Preset> gltf_materials_;  // the preview mesh already set in each
 };
 
 // The editor keeps a file mesh's path absolute while it edits (core/model/mesh.h):

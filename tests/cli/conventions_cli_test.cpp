@@ -256,6 +256,11 @@ TEST_F(Conventions, AFileOrALibraryNameOpensInTheEditor) {
     r = run_shadelab({"no-such-thing", "--dry-run-editor"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_TRUE(starts_with(r.err, "shadelab: 'no-such-thing' is not a subcommand, a file or a library preset")) << r.err;
+    // A glTF asset opens too (the session imports its materials: tests/session/gltf_open_test.cpp).
+    ASSERT_EQ(run_shadelab({"export", "gold", "-o", dir.path("gold.glb")}).exit_code, 0);
+    r = run_shadelab({dir.path("gold.glb"), "--dry-run-editor"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "preset: " + dir.path("gold.glb") + "\n");
 }
 
 }  // namespace

@@ -70,19 +70,24 @@ protected:
     const std::vector<std::string> subcommands{"render", "preset", "import", "export", "export-mtl"};
 };
 
-TEST_F(EditorInputTest, APresetFileOrALibraryName) {
+TEST_F(EditorInputTest, APresetFileALibraryNameOrAGltfAsset) {
     EXPECT_EQ(editor_input((root / "mine.json").string(), library(), subcommands).preset, (root / "mine.json").string());
     const EditorInput gold = editor_input("gold", library(), subcommands);
     EXPECT_EQ(gold.preset, (root / "shipped/materials/gold.json").string());
     EXPECT_EQ(gold.error, "");
+    // A glTF asset is opened as its materials (the session imports them).
+    const EditorInput glb = editor_input((root / "scene.glb").string(), library(), subcommands);
+    EXPECT_EQ(glb.preset, (root / "scene.glb").string());
+    EXPECT_EQ(glb.error, "");
 }
 
 TEST_F(EditorInputTest, MistakesSayWhatToDo) {
     EXPECT_EQ(editor_input("rendr", library(), subcommands).error,
               "'rendr' is not a subcommand, a file or a library preset; did you mean 'render'?");
-    const std::string glb = (root / "scene.glb").string();
-    EXPECT_EQ(editor_input(glb, library(), subcommands).error,
-              glb + ": the editor opens presets; make one from the glTF first: shadelab import " + glb + " -o scene.json");
+    const std::string txt = (root / "notes.txt").string();
+    std::ofstream(txt) << "not a preset";
+    EXPECT_EQ(editor_input(txt, library(), subcommands).error,
+              txt + ": the editor opens a preset (.json), a glTF asset (.gltf, .glb) or a library name");
     EXPECT_EQ(editor_input(root.string(), library(), subcommands).error,
               root.string() + ": is a folder; the editor opens one preset file");
 }

@@ -184,5 +184,33 @@ TEST_F(EditorUnderXvfb, AGltfMeshBesideThePresetIsFoundAndPreviewedAsTheHeadless
     EXPECT_GT(covered, 2000) << "the torus is drawn, not an empty frame";
 }
 
+TEST_F(EditorUnderXvfb, AGltfAssetOpensAsItsFirstMaterialOnItsOwnMesh) {
+    // The asset: red.json's material and scene on a torus (shadelab export), opened as `shadelab FILE.glb`.
+    // The same material and scene with the asset as a file mesh, rendered headless, is what the preview must show;
+    // the title (named after the material, unsaved) is asserted in tests/session/gltf_open_test.cpp.
+    const std::string same = dir.write("same.json", R"({"shadelab": 1, "name": "Red",
+            "material": {"ka": [0.1, 0.0, 0.0], "kd": [0.8, 0.1, 0.1], "ks": [0.5, 0.5, 0.5], "shininess": 30},
+            "scene": {"render": {"width": 320, "height": 320}, "mesh": {"shape": "file", "path": "torus.glb"}}})");
+    const int code = run_in_xvfb(dir, "\"$SHADELAB\" export '" + preset + "' -o '" + dir.path("torus.glb") + "' --mesh torus\n" +
+                                          "\"$SHADELAB\" '" + dir.path("torus.glb") + "' --size 1280x800 --frames 3 --screenshot '" +
+                                          dir.path("shot.png") + "' --dump-preview '" + dir.path("preview.png") + "'\n" +
+                                          "\"$SHADELAB\" render '" + same + "' -o '" + dir.path("render.png") + "'\n" +
+                                          "\"$SHADELAB\" render '" + preset + "' -o '" + dir.path("sphere.png") + "'\n");
+    ASSERT_EQ(code, 0) << read_file(dir.path("log"));
+    const Image preview = read_image(dir.path("preview.png")), render = read_image(dir.path("render.png"));
+    const Image sphere = read_image(dir.path("sphere.png"));
+    ASSERT_EQ(preview.width, 320);
+    ASSERT_EQ(preview.height, 320);
+    int covered = 0, unlike_the_sphere = 0;
+    for (int y = 0; y < 320; ++y)
+        for (int x = 0; x < 320; ++x) {
+            for (int c = 0; c < 3; ++c) ASSERT_EQ(byte(preview, x, y, c), byte(render, x, y, c)) << x << "," << y;
+            covered += byte(render, x, y, 0) > 0;
+            unlike_the_sphere += byte(render, x, y, 0) != byte(sphere, x, y, 0);
+        }
+    EXPECT_GT(covered, 2000) << "the torus is drawn";
+    EXPECT_GT(unlike_the_sphere, 2000) << "the asset's torus, not the sphere of the scene in its extras";
+}
+
 }  // namespace
 }  // namespace shadelab
