@@ -1,13 +1,13 @@
 // shadelab: the material editor, and the same renderer on the command line.
 // With a subcommand it runs headless; with none (or with a FILE) it opens the editor.
 #include "editor/cli/commands.h"
+#include "editor/cli/conventions.h"
 #include "editor/cli/install_options.h"
 #include "editor/cli/parse_errors.h"
 
 #ifdef SHADELAB_HAS_GUI
 #include "core/library/preset_library.h"
 #include "editor/app.h"
-#include "editor/cli/conventions.h"
 #include "editor/cli/editor_input.h"
 #endif
 
@@ -28,10 +28,12 @@ int main(int argc, char** argv) {
     add_export_command(app, exit_code);
     add_export_mtl_command(app, exit_code);
     add_install_options(app);
+    // -q/-v before any subcommand reach it (inherit_verbosity), and the editor.
+    Verbosity verbosity;
+    add_verbosity_flags(app, verbosity);
 #ifdef SHADELAB_HAS_GUI
     shadelab::editor::AppOptions editor;
     std::string size, file;
-    Verbosity verbosity;
     bool dry_run = false;
     app.add_option("FILE", file, "Editor: open this preset (a file or a library name), or the materials of a glTF asset");
     CLI::Option* preset =
@@ -40,7 +42,6 @@ int main(int argc, char** argv) {
     app.add_option("--frames", editor.frames, "Editor: with --screenshot, draw at least N frames first")->check(CLI::Range(1, 100000));
     app.add_option("--size", size, "Editor: the window size, WIDTHxHEIGHT");
     app.add_option("--frame-log", editor.frame_log, "Editor: write a line per drawn frame to FILE (the render serial submitted and shown)");
-    add_verbosity_flags(app, verbosity);
     // Test hooks (with --screenshot): the preview texture's pixels, the widgets' rectangles.
     app.add_option("--dump-preview", editor.dump_preview)->group("");
     app.add_option("--dump-layout", editor.dump_layout)->group("");

@@ -13,6 +13,18 @@ void add_verbosity_flags(CLI::App& command, bool& quiet, bool& verbose) {
     q->excludes(v);
 }
 
+void inherit_verbosity(const CLI::App& command, bool& quiet, bool& verbose) {
+    const auto given = [](const CLI::App& app, const char* name) {
+        const CLI::Option* option = app.get_option_no_throw(name);
+        return option && option->count() > 0;
+    };
+    for (const CLI::App* app = command.get_parent(); app; app = app->get_parent()) {
+        quiet = quiet || given(*app, "--quiet");
+        verbose = verbose || given(*app, "--verbose");
+    }
+    if (quiet && verbose) throw CLI::ExcludesError("--quiet", "--verbose");
+}
+
 namespace {
 
 void line(std::string_view command, std::string_view text) {

@@ -23,6 +23,13 @@ struct Verbosity {
 void add_verbosity_flags(CLI::App& command, bool& quiet, bool& verbose);
 inline void add_verbosity_flags(CLI::App& command, Verbosity& v) { add_verbosity_flags(command, v.quiet, v.verbose); }
 
+// Adds the -q/-v given before the subcommand (`shadelab -q render ...`,
+// `shadelab preset -v show gold`) to the subcommand's own; each subcommand's
+// callback calls it first. Throws CLI::ExcludesError when the two together ask
+// for both -q and -v.
+void inherit_verbosity(const CLI::App& command, bool& quiet, bool& verbose);
+inline void inherit_verbosity(const CLI::App& command, Verbosity& v) { inherit_verbosity(command, v.quiet, v.verbose); }
+
 // A status line or a warning, "shadelab COMMAND: text" on standard error, unless -q.
 void status(const Verbosity& v, std::string_view command, std::string_view text);
 // A line only -v prints.

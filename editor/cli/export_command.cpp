@@ -113,7 +113,10 @@ void add_export_command(CLI::App& app, int& exit_code) {
     command->add_option("--metallic", options->metallic, "metallicFactor, 0 to 1 (default 0: kd and ks are kept exactly)")
         ->check(CLI::Range(0.0, 1.0));
     add_verbosity_flags(*command, options->verbosity);
-    command->callback([options, &exit_code] { exit_code = run_export(*options); });
+    command->callback([options, command, &exit_code] {
+        inherit_verbosity(*command, options->verbosity);
+        exit_code = run_export(*options);
+    });
 }
 
 }  // namespace shadelab::cli

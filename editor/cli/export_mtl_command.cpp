@@ -72,7 +72,10 @@ void add_export_mtl_command(CLI::App& app, int& exit_code) {
     cmd->add_option("INPUT", o->preset, "A preset file, or a library name")->required();
     cmd->add_option("-o,--output", o->output, "The .mtl file to write (- for standard output)")->required();
     add_verbosity_flags(*cmd, o->verbosity);
-    cmd->callback([o, &exit_code] { exit_code = run_export_mtl(*o); });
+    cmd->callback([o, cmd, &exit_code] {
+        inherit_verbosity(*cmd, o->verbosity);
+        exit_code = run_export_mtl(*o);
+    });
 }
 
 }  // namespace shadelab::cli

@@ -74,7 +74,10 @@ void add_import_command(CLI::App& app, int& exit_code) {
                        "glTF: which material, by name or index (listed when the file has several)");
     import->add_flag("-f,--force", request->force, "Replace presets that exist (the old ones are kept as .bak)");
     add_verbosity_flags(*import, request->verbosity);
-    import->callback([request, &exit_code] { exit_code = run_import(*request); });
+    import->callback([request, import, &exit_code] {
+        inherit_verbosity(*import, request->verbosity);
+        exit_code = run_import(*request);
+    });
 }
 
 }  // namespace shadelab::cli

@@ -197,40 +197,48 @@ void add_preset_command(CLI::App& app, int& exit_code) {
         "  shadelab preset validate my.json other.json\n"
         "  shadelab preset save my.json --name \"My gold\"\n");
 
+    // Each subcommand runs with the -q/-v of `shadelab` and of `preset` added to its own.
+    const auto on_run = [o, &exit_code](CLI::App* sub, int (*run)(const PresetOptions&)) {
+        sub->callback([o, sub, run, &exit_code] {
+            inherit_verbosity(*sub, o->verbosity);
+            exit_code = run(*o);
+        });
+    };
+
     CLI::App* list = preset->add_subcommand("list", "List the shipped and the user presets");
-    list->callback([o, &exit_code] { exit_code = run_list(*o); });
+    on_run(list, run_list);
 
     CLI::App* show = preset->add_subcommand("show", "Print a preset (a library name or a file) in canonical form");
     show->add_option("INPUT", o->name, "A library name (e.g. gold) or a .json file")->required();
-    show->callback([o, &exit_code] { exit_code = run_show(*o); });
+    on_run(show, run_show);
 
     CLI::App* validate = preset->add_subcommand("validate", "Check preset files; exit 2 with one line per bad file");
     validate->add_option("INPUT", o->files, "Preset files or library names")->required();
-    validate->callback([o, &exit_code] { exit_code = run_validate(*o); });
+    on_run(validate, run_validate);
 
     CLI::App* save = preset->add_subcommand("save", "Save a preset file into the user library");
     save->add_option("FILE", o->file, "The preset file")->required();
     save->add_option("-n,--name", o->name, "The library name (default: the preset's own name)");
     save->add_flag("-f,--force", o->force, "Replace a user preset of the same name (keeping a .bak)");
-    save->callback([o, &exit_code] { exit_code = run_save(*o); });
+    on_run(save, run_save);
 
     CLI::App* rename = preset->add_subcommand("rename", "Rename a user preset");
     rename->add_option("NAME", o->name, "The user preset")->required();
     rename->add_option("NEW_NAME", o->new_name, "Its new name")->required();
-    rename->callback([o, &exit_code] { exit_code = run_rename(*o); });
+    on_run(rename, run_rename);
 
     CLI::App* duplicate = preset->add_subcommand("duplicate", "Copy a preset (user or shipped) to a new user preset");
     duplicate->add_option("NAME", o->name, "The preset to copy")->required();
     duplicate->add_option("NEW_NAME", o->new_name, "The new user preset")->required();
-    duplicate->callback([o, &exit_code] { exit_code = run_duplicate(*o); });
+    on_run(duplicate, run_duplicate);
 
     CLI::App* remove = preset->add_subcommand("delete", "Delete a user preset (kept as <name>.json.bak)");
     remove->add_option("NAME", o->name, "The user preset")->required();
-    remove->callback([o, &exit_code] { exit_code = run_delete(*o); });
+    on_run(remove, run_delete);
 
     CLI::App* format = preset->add_subcommand("format", "Rewrite preset files in canonical form, in place");
     format->add_option("FILE", o->files, "Preset files")->required();
-    format->callback([o, &exit_code] { exit_code = run_format(*o); });
+    on_run(format, run_format);
 
     // -q/-v after any of them ("preset list -q") or before ("preset -q list").
     add_verbosity_flags(*preset, o->verbosity);

@@ -139,7 +139,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
     auto request = std::make_shared<RenderRequest>();
     CLI::App* render = app.add_subcommand("render", "Render presets to images, headless: one, a batch, sheets, comparisons");
     add_render_options(*render, *request);
-    render->callback([request, &exit_code] { exit_code = run_render(*request); });
+    render->callback([request, render, &exit_code] {
+        inherit_verbosity(*render, request->quiet, request->verbose);
+        exit_code = run_render(*request);
+    });
 }
 
 }  // namespace shadelab::cli

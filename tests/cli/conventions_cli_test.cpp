@@ -146,6 +146,45 @@ TEST_F(Conventions, QuietAndVerboseOnEveryCommand) {
     EXPECT_EQ(both.err, "shadelab export-mtl: --quiet excludes --verbose (shadelab export-mtl --help shows the usage)\n");
 }
 
+TEST_F(Conventions, QuietAndVerboseBeforeTheSubcommandReachIt) {
+    const std::vector<std::vector<std::string>> commands = {
+        {"render", "gold", "-o", dir.path("q.png"), "--size", "8"},
+        {"export", "gold", "-o", dir.path("q.glb")},
+        {"export-mtl", "gold", "-o", dir.path("q.mtl")},
+        {"import", kMtl, "-o", dir.path("lib"), "--force"},
+        {"preset", "show", "gold"},
+        {"preset", "validate", "gold"},
+    };
+    for (const auto& command : commands) {
+        // The plain run: -q and -v change no result, only what goes to standard error.
+        const CommandResult plain = run_shadelab(command);
+        ASSERT_EQ(plain.exit_code, 0) << command[0] << ": " << plain.err;
+        std::vector<std::string> quiet{"-q"}, verbose{"--verbose"};
+        quiet.insert(quiet.end(), command.begin(), command.end());
+        verbose.insert(verbose.end(), command.begin(), command.end());
+        const CommandResult q = run_shadelab(quiet);
+        EXPECT_EQ(q.exit_code, 0) << command[0] << ": " << q.err;
+        EXPECT_EQ(q.err, "") << command[0];
+        EXPECT_EQ(q.out, plain.out) << command[0] << ": -q changes no result";
+        const CommandResult v = run_shadelab(verbose);
+        EXPECT_EQ(v.exit_code, 0) << command[0] << ": " << v.err;
+        const std::string said = command[0] == "import" ? kMtl + ": the file " + kMtl
+                                                        : "gold: the shipped library preset " + kShippedGold;
+        EXPECT_NE(v.err.find(said), std::string::npos) << command[0] << ": " << v.err;
+        EXPECT_EQ(plain.err.find(said), std::string::npos) << command[0] << ": only -v says it";
+    }
+    // Between preset and its subcommand too.
+    CommandResult r = run_shadelab({"preset", "-v", "show", "gold"});
+    EXPECT_NE(r.err.find("gold: the shipped library preset " + kShippedGold), std::string::npos) << r.err;
+    // -q before and -v after (or the reverse) still say opposite things.
+    r = run_shadelab({"-q", "render", "gold", "-o", dir.path("q.png"), "-v"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab render: --quiet excludes --verbose (shadelab render --help shows the usage)\n");
+    r = run_shadelab({"-v", "preset", "-q", "list"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(starts_with(r.err, "shadelab preset: --quiet excludes --verbose")) << r.err;
+}
+
 TEST_F(Conventions, DidYouMeanForSubcommandsAndOptions) {
     CommandResult r = run_shadelab({"preset", "shwo", "gold"});
     EXPECT_EQ(r.exit_code, 2);
