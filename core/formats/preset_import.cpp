@@ -1,5 +1,6 @@
 #include "core/formats/preset_import.h"
 
+#include "core/formats/bounded_read.h"
 #include "core/formats/file_kind.h"
 #include "core/formats/gltf_io.h"
 #include "core/formats/image_io.h"
@@ -24,6 +25,7 @@ std::vector<Preset> from_gltf(const std::filesystem::path& path, std::vector<std
 }
 
 std::vector<Preset> from_image(const std::filesystem::path& path, std::vector<std::string>* warnings) {
+    check_bounded(path, kImageRead);  // before the image library opens it
     const std::optional<std::string> text = read_preset_metadata(path);
     if (!text)
         throw PresetImportError(path.string() +

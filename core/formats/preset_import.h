@@ -29,7 +29,8 @@ inline constexpr std::string_view kPresetImportExtensions[] = {".mtl", ".gltf", 
 // material that can be imported (each that cannot is named in `warnings`),
 // or the one preset an image carries (read as "<file> (metadata)"). What the
 // formats clamp or drop is appended to `warnings`. Throws PresetImportError,
-// and the formats' own errors (MtlError, GltfError, ImageIoError, PresetError).
+// and the formats' own errors (MtlError, GltfError, ImageIoError, PresetError,
+// BoundedReadError for an image too large or not a regular file).
 std::vector<Preset> import_presets(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace shadelab

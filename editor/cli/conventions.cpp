@@ -1,6 +1,7 @@
 #include "editor/cli/conventions.h"
 
 #include "core/library/preset_library.h"
+#include "editor/cli/parse_errors.h"
 
 #include <filesystem>
 #include <iostream>
@@ -63,8 +64,20 @@ ResolvedInput resolve_input(const std::string& input, const PresetLibrary& libra
     return resolved;
 }
 
-std::string not_found_message(const std::string& input) {
-    return input + ": no such file, and no library preset by that name (shadelab preset list shows the presets)";
+std::string nearest_library_name(const std::string& input, const PresetLibrary& library) {
+    std::vector<std::string> names;
+    try {
+        for (const LibraryEntry& entry : library.list()) names.push_back(entry.name);
+    } catch (const std::exception&) {
+        return "";  // an unreadable library offers no guess; the message still says what is missing
+    }
+    return nearest(input, names);
+}
+
+std::string not_found_message(const std::string& input, const PresetLibrary& library) {
+    const std::string guess = nearest_library_name(input, library);
+    return input + ": no such file, and no library preset by that name" +
+           (guess.empty() ? std::string() : "; did you mean '" + guess + "'?") + " (shadelab preset list shows the presets)";
 }
 
 }  // namespace shadelab::cli

@@ -48,7 +48,12 @@ struct ResolvedInput {
 // that opening it reports the missing file.
 ResolvedInput resolve_input(const std::string& input, const PresetLibrary& library);
 
-// The error for an input that is not found: "gold2: no such file, and no library preset by that name ...".
-std::string not_found_message(const std::string& input);
+// The error for an input that is neither a file nor a library preset, the
+// same in every subcommand: "gold2: no such file, and no library preset by
+// that name; did you mean 'gold'? (shadelab preset list shows the presets)",
+// the guess being the library name nearest to the text, if one is near.
+std::string not_found_message(const std::string& input, const PresetLibrary& library);
+// The library name nearest to `input` (editor/cli/parse_errors.h, nearest), or empty.
+std::string nearest_library_name(const std::string& input, const PresetLibrary& library);
 
 }  // namespace shadelab::cli

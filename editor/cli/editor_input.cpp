@@ -22,8 +22,11 @@ EditorInput editor_input(const std::string& input, const PresetLibrary& library,
         std::string names;
         for (const std::string& name : subcommands) names += (names.empty() ? "" : ", ") + name;
         const std::string guess = nearest(input, subcommands);
+        const std::string preset = guess.empty() ? nearest_library_name(input, library) : "";
         result.error = "'" + input + "' is not a subcommand, a file or a library preset; " +
-                       (guess.empty() ? "the subcommands are " + names : "did you mean '" + guess + "'?");
+                       (!guess.empty()    ? "did you mean '" + guess + "'?"
+                        : !preset.empty() ? "did you mean the library preset '" + preset + "'?"
+                                          : "the subcommands are " + names);
         return result;
     }
     const std::string ext = lower_extension(resolved.path);

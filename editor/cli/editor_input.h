@@ -18,7 +18,8 @@ struct EditorInput {
 };
 
 // An existing preset or glTF file wins, then a library name; a word near a subcommand
-// name is taken for a mistyped subcommand ("did you mean 'render'?").
+// name is taken for a mistyped subcommand ("did you mean 'render'?"), else a word
+// near a library name for a mistyped preset name.
 EditorInput editor_input(const std::string& input, const PresetLibrary& library,
                          const std::vector<std::string>& subcommands);
 

@@ -29,10 +29,11 @@ struct ExportOptions {
 };
 
 int run_export(ExportOptions options) {
-    const ResolvedInput input = resolve_input(options.preset, PresetLibrary::from_environment());
+    const PresetLibrary library = PresetLibrary::from_environment();
+    const ResolvedInput input = resolve_input(options.preset, library);
     detail(options.verbosity, "export", input.how);
     if (!input.found) {
-        std::cerr << "shadelab export: " << not_found_message(options.preset) << "\n";
+        std::cerr << "shadelab export: " << not_found_message(options.preset, library) << "\n";
         return kExitBadInput;
     }
     options.preset = input.path;

@@ -23,10 +23,11 @@ int run_export_mtl(const ExportMtlOptions& o) {
     const char* prefix = "shadelab export-mtl: ";
     Preset preset;
     std::vector<std::string> warnings;
-    const ResolvedInput input = resolve_input(o.preset, PresetLibrary::from_environment());
+    const PresetLibrary library = PresetLibrary::from_environment();
+    const ResolvedInput input = resolve_input(o.preset, library);
     detail(o.verbosity, "export-mtl", input.how);
     if (!input.found) {
-        std::cerr << prefix << not_found_message(o.preset) << "\n";
+        std::cerr << prefix << not_found_message(o.preset, library) << "\n";
         return kExitBadInput;
     }
     const bool is_file = !input.library;

@@ -30,10 +30,11 @@ constexpr Importer kImporters[] = {
 };
 
 int run_import(const ImportRequest& request) {
-    const ResolvedInput input = resolve_input(request.input, PresetLibrary::from_environment());
+    const PresetLibrary library = PresetLibrary::from_environment();
+    const ResolvedInput input = resolve_input(request.input, library);
     detail(request.verbosity, "import", input.how);
     if (!input.found) {
-        std::cerr << "shadelab import: " << not_found_message(request.input) << "\n";
+        std::cerr << "shadelab import: " << not_found_message(request.input, library) << "\n";
         return kExitBadInput;
     }
     if (input.library) {

@@ -1,40 +1,35 @@
 // shadelab import IMAGE.png|IMAGE.exr: the preset `shadelab render` stored in
-// the image's metadata, checked like any preset file and written canonically.
+// the image's metadata (core/formats/preset_import.h reads it, as for Python),
+// checked like any preset file and written canonically.
 #include "editor/cli/commands.h"
 #include "editor/cli/importers.h"
 
 #include "core/formats/atomic_file.h"
 #include "core/formats/bounded_read.h"
 #include "core/formats/image_io.h"
-#include "core/formats/preset_io.h"
+#include "core/formats/preset_import.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 namespace shadelab::cli {
 
 int import_image(const ImportRequest& options) {
-    std::optional<std::string> text;
+    Preset preset;
+    std::vector<std::string> warnings;
     try {
-        check_bounded(options.input, kImageRead);  // before the image library opens it
-        text = read_preset_metadata(options.input);
+        preset = std::move(import_presets(options.input, &warnings).front());  // an image carries one preset
+    } catch (const PresetImportError& e) {
+        std::cerr << "shadelab import: " << e.what() << "\n";
+        return kExitBadInput;
     } catch (const BoundedReadError& e) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitBadInput;
     } catch (const ImageIoError& e) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitBadInput;
-    }
-    if (!text) {
-        std::cerr << "shadelab import: " << options.input
-                  << ": carries no Shadelab preset (PNG and OpenEXR images written by shadelab render do)\n";
-        return kExitBadInput;
-    }
-    Preset preset;
-    std::vector<std::string> warnings;
-    try {
-        preset = parse_preset(*text, options.input + " (metadata)", &warnings);
     } catch (const PresetError& e) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitBadInput;

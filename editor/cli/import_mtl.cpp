@@ -3,6 +3,7 @@
 #include "editor/cli/importers.h"
 
 #include "core/formats/mtl_io.h"
+#include "core/formats/preset_import.h"
 #include "core/library/preset_library.h"
 
 #include <iostream>
@@ -15,7 +16,7 @@ int import_mtl(const ImportRequest& request) {
     std::vector<std::string> warnings;
     std::vector<Preset> presets;
     try {
-        presets = load_mtl(request.input, &warnings);
+        presets = import_presets(request.input, &warnings);  // as Python's import_file reads it
     } catch (const MtlError& e) {
         std::cerr << prefix << e.what() << "\n";
         return kExitBadInput;

@@ -32,9 +32,10 @@ void print_warnings(const Verbosity& v, const std::vector<std::string>& warnings
 
 // A file, or the library preset a name names (an existing file wins).
 std::string input_file(const PresetOptions& o, const std::string& input) {
-    const ResolvedInput resolved = resolve_input(input, PresetLibrary::from_environment());
+    const PresetLibrary library = PresetLibrary::from_environment();
+    const ResolvedInput resolved = resolve_input(input, library);
     detail(o.verbosity, "preset", resolved.how);
-    if (!resolved.found) throw LibraryError(not_found_message(input));
+    if (!resolved.found) throw LibraryError(not_found_message(input, library));
     return resolved.path;
 }
 
@@ -102,6 +103,11 @@ int run_validate(const PresetOptions& o) {
     for (const std::string& input : o.files) {
         const ResolvedInput resolved = resolve_input(input, library);
         detail(o.verbosity, "preset", resolved.how);
+        if (!resolved.found) {
+            std::cerr << kPrefix << not_found_message(input, library) << "\n";
+            ++bad;
+            continue;
+        }
         const std::string& file = resolved.path;
         std::vector<std::string> warnings;
         std::vector<PresetError> problems;
@@ -123,7 +129,7 @@ int run_validate(const PresetOptions& o) {
 int run_save(const PresetOptions& o) {
     return guarded([&] {
         std::vector<std::string> warnings;
-        Preset preset = load_preset(o.file, &warnings);
+        Preset preset = load_preset(input_file(o, o.file), &warnings);
         print_warnings(o.verbosity, warnings);
         const PresetLibrary library = PresetLibrary::from_environment();
         std::string name = o.name;
@@ -217,7 +223,7 @@ void add_preset_command(CLI::App& app, int& exit_code) {
     on_run(validate, run_validate);
 
     CLI::App* save = preset->add_subcommand("save", "Save a preset file into the user library");
-    save->add_option("FILE", o->file, "The preset file")->required();
+    save->add_option("FILE", o->file, "The preset file (or a library name: a user copy of it)")->required();
     save->add_option("-n,--name", o->name, "The library name (default: the preset's own name)");
     save->add_flag("-f,--force", o->force, "Replace a user preset of the same name (keeping a .bak)");
     on_run(save, run_save);

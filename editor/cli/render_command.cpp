@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <memory>
 
 namespace shadelab::cli {
@@ -68,14 +69,20 @@ JobResult write_contact_sheet(const RenderPlan& plan, const std::vector<JobResul
 int run_render(RenderRequest r) {
     const Verbosity verbosity{r.quiet, r.verbose};
     const PresetLibrary library = PresetLibrary::from_environment();
+    std::map<std::string, std::string> not_found;  // input -> the message every subcommand gives
     for (std::string& input : r.inputs) {
         const ResolvedInput resolved = resolve_input(input, library);
         detail(verbosity, "render", resolved.how);
+        if (!resolved.found) not_found.emplace(input, not_found_message(input, library));
         input = resolved.path;
     }
     if (!r.scene.empty()) {  // --scene takes a file or a library name too
         const ResolvedInput resolved = resolve_input(r.scene, library);
         detail(verbosity, "render", resolved.how);
+        if (!resolved.found) {
+            std::cerr << "shadelab render: --scene " << not_found_message(r.scene, library) << "\n";
+            return kExitBadInput;
+        }
         r.scene = resolved.path;
     }
     std::string stdin_text;
@@ -83,7 +90,7 @@ int run_render(RenderRequest r) {
     try {
         if (std::find(r.inputs.begin(), r.inputs.end(), "-") != r.inputs.end())
             stdin_text = read_bounded_fd(STDIN_FILENO, "standard input", kPresetRead);
-        plan = plan_render(r, stdin_text);
+        plan = plan_render(r, stdin_text, not_found);
     } catch (const BoundedReadError& e) {
         std::cerr << "shadelab render: " << e.what() << "\n";
         return kExitBadInput;

@@ -67,7 +67,7 @@ std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs) {
     return files;
 }
 
-RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text) {
+RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text, const std::map<std::string, std::string>& not_found) {
     RenderPlan plan;
     try {
         // The command line first: every mistake in it is found before any work.
@@ -151,6 +151,10 @@ RenderPlan plan_render(const RenderRequest& r, const std::string& stdin_text) {
             PlannedPreset planned;
             planned.index = i;
             planned.source = input == "-" ? std::string("<stdin>") : input;
+            if (const auto missing = not_found.find(input); missing != not_found.end()) {
+                plan.bad_inputs.push_back({planned.source, missing->second});
+                continue;
+            }
             try {
                 const std::string text = input == "-" ? stdin_text : read_preset_text(input);
                 planned.preset = parse_preset(text, planned.source, edits, &planned.warnings);

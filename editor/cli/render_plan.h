@@ -7,6 +7,7 @@
 #include "editor/cli/render_options.h"
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -63,8 +64,11 @@ struct RenderPlan {
 // Builds the plan. Throws UsageError for a mistake in the command line
 // (bad --set syntax, a template that leaves its folder, two outputs with the
 // same name, a bad --scene rig...). A bad preset file is a BadInput, not a throw.
-// `stdin_text` supplies the text of a "-" input (read by the caller).
-RenderPlan plan_render(const RenderRequest& request, const std::string& stdin_text);
+// `stdin_text` supplies the text of a "-" input (read by the caller);
+// `not_found` maps each input that is neither a file nor a library preset to
+// its message (conventions.h, not_found_message): a BadInput in its place.
+RenderPlan plan_render(const RenderRequest& request, const std::string& stdin_text,
+                       const std::map<std::string, std::string>& not_found = {});
 
 // The inputs the request names, folders expanded (every *.json below them,
 // sorted), in order, before sharding.

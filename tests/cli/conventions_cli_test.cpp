@@ -61,6 +61,44 @@ TEST_F(Conventions, ALibraryNameWorksInEveryCommand) {
     }
 }
 
+TEST_F(Conventions, ANameThatIsNeitherAFileNorALibraryPresetGetsOneMessageEverywhere) {
+    const std::string near = "glod: no such file, and no library preset by that name; did you mean 'gold'? "
+                             "(shadelab preset list shows the presets)\n";
+    const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+        {"render", {"render", "glod", "-o", dir.path("x.png")}},
+        {"export", {"export", "glod", "-o", dir.path("x.glb")}},
+        {"export-mtl", {"export-mtl", "glod", "-o", dir.path("x.mtl")}},
+        {"import", {"import", "glod"}},
+        {"preset", {"preset", "show", "glod"}},
+        {"preset", {"preset", "save", "glod"}},
+    };
+    for (const auto& [prefix, command] : commands) {
+        const CommandResult r = run_shadelab(command);
+        EXPECT_EQ(r.exit_code, 2) << command[0];
+        EXPECT_EQ(r.err, "shadelab " + prefix + ": " + near) << command[0];
+        EXPECT_EQ(r.out, "") << command[0];
+    }
+    // validate reports it as one of its bad files; render renders the others.
+    CommandResult r = run_shadelab({"preset", "validate", "glod", "gold"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab preset: " + near + "shadelab preset: 1 of 2 files are not valid presets\n");
+    EXPECT_EQ(r.out, kShippedGold + ": ok\n");
+    r = run_shadelab({"render", "glod", "gold", "-o", dir.path("{name}.png"), "-q"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab render: " + near);
+    EXPECT_TRUE(std::filesystem::exists(dir.path("gold.png")));
+    // --scene is bad usage: nothing is rendered.
+    r = run_shadelab({"render", "gold", "--scene", "thre-point", "-o", dir.path("scene.png")});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab render: --scene thre-point: no such file, and no library preset by that name; "
+                     "did you mean 'three-point'? (shadelab preset list shows the presets)\n");
+    EXPECT_FALSE(std::filesystem::exists(dir.path("scene.png")));
+    // Far from every name: no guess.
+    r = run_shadelab({"render", "zzzzzzzz", "-o", dir.path("z.png")});
+    EXPECT_EQ(r.err, "shadelab render: zzzzzzzz: no such file, and no library preset by that name "
+                     "(shadelab preset list shows the presets)\n");
+}
+
 TEST_F(Conventions, AnExistingFileWinsOverALibraryNameAndVerboseSaysWhich) {
     // A file named "gold" in the working folder.
     const std::string own = dir.write("gold", R"({"shadelab": 1, "name": "Mine", "material": {"shininess": 7}})");

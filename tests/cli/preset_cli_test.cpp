@@ -103,7 +103,7 @@ TEST_F(PresetCli, ValidatePrintsOneLinePerBadFileAndExitsTwo) {
     const std::string p = "shadelab preset: ";
     EXPECT_EQ(r.err, p + bad + ": material.kd[1]: expected a number in [0,1], got \"x\"\n" +
                          p + newer + ": shadelab: format version 2 is newer than this Shadelab reads (1); update Shadelab to open it\n" +
-                         p + dir.path("missing.json") + ": cannot open the file (missing or unreadable)\n" +
+                         p + dir.path("missing.json") + ": no such file, and no library preset by that name (shadelab preset list shows the presets)\n" +
                          p + "3 of 4 files are not valid presets\n");
 }
 

@@ -235,7 +235,9 @@ TEST(RenderBatch, BadInputsAreReportedAndTheGoodOnesRendered) {
     EXPECT_FALSE(std::filesystem::exists(dir.path("out/bad.png")));
     EXPECT_NE(r.err.find("shadelab render: " + bad + R"(: material.kd[1]: expected a number in [0,1], got "x")" "\n"),
               std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("shadelab render: " + missing + ": cannot open the file (missing or unreadable)\n"), std::string::npos)
+    EXPECT_NE(r.err.find("shadelab render: " + missing +
+                         ": no such file, and no library preset by that name (shadelab preset list shows the presets)\n"),
+              std::string::npos)
         << r.err;
     const std::vector<Json> lines = json_lines(r.out);
     ASSERT_EQ(lines.size(), 3u);
@@ -276,7 +278,7 @@ TEST(RenderBatch, UsageErrorsExitTwoBeforeRendering) {
              {{"render", a, "-o", "-", "--json"}, "where --json and --stats would write too"},
              {{"render", a}, "nothing to write"},
              {{"render", a, "-o", dir.path("x.png"), "--scene", b}, ""},  // b has a scene: fine
-             {{"render", a, "-o", dir.path("x.png"), "--scene", dir.path("nope.json")}, "nope.json: cannot open the file"},
+             {{"render", a, "-o", dir.path("x.png"), "--scene", dir.path("nope.json")}, "--scene " + dir.path("nope.json") + ": no such file, and no library preset by that name"},
          }) {
         const CommandResult r = run_shadelab(c.args);
         if (c.message.empty()) {

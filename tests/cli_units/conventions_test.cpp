@@ -1,7 +1,8 @@
 // The pieces of the CLI's conventions that need no process: edit distance and
-// suggestions, JSON lines, and what `shadelab FILE` opens.
+// suggestions, JSON lines, what `shadelab FILE` opens, and the not-found message.
 #include "core/formats/json_text.h"
 #include "core/library/preset_library.h"
+#include "editor/cli/conventions.h"
 #include "editor/cli/editor_input.h"
 #include "editor/cli/parse_errors.h"
 
@@ -84,12 +85,25 @@ TEST_F(EditorInputTest, APresetFileALibraryNameOrAGltfAsset) {
 TEST_F(EditorInputTest, MistakesSayWhatToDo) {
     EXPECT_EQ(editor_input("rendr", library(), subcommands).error,
               "'rendr' is not a subcommand, a file or a library preset; did you mean 'render'?");
+    EXPECT_EQ(editor_input("glod", library(), subcommands).error,
+              "'glod' is not a subcommand, a file or a library preset; did you mean the library preset 'gold'?");
     const std::string txt = (root / "notes.txt").string();
     std::ofstream(txt) << "not a preset";
     EXPECT_EQ(editor_input(txt, library(), subcommands).error,
               txt + ": the editor opens a preset (.json), a glTF asset (.gltf, .glb) or a library name");
     EXPECT_EQ(editor_input(root.string(), library(), subcommands).error,
               root.string() + ": is a folder; the editor opens one preset file");
+}
+
+TEST_F(EditorInputTest, NotFoundOffersTheNearestLibraryName) {
+    EXPECT_EQ(not_found_message("glod", library()),
+              "glod: no such file, and no library preset by that name; did you mean 'gold'? "
+              "(shadelab preset list shows the presets)");
+    EXPECT_EQ(not_found_message("chrome", library()),
+              "chrome: no such file, and no library preset by that name (shadelab preset list shows the presets)");
+    // A library that cannot be listed offers no guess, and still says what is missing.
+    EXPECT_EQ(not_found_message("glod", PresetLibrary(root / "none", root / "none-either")),
+              "glod: no such file, and no library preset by that name (shadelab preset list shows the presets)");
 }
 
 }  // namespace
