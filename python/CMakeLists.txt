@@ -71,8 +71,7 @@ foreach(file IN LISTS SHADELAB_PYTHON_FILES)
 endforeach()
 add_custom_target(shadelab_python ALL DEPENDS _shadelab _files)
 
-include(${PROJECT_SOURCE_DIR}/cmake/python.cmake)  # SHADELAB_PYTHON_INSTALL_DIR and the install rules
+include(${PROJECT_SOURCE_DIR}/cmake/python.cmake)  # the install rules, and SHADELAB_PYTHON_TO_BINDIR
 # The folder of the executable, seen from the installed package: the shipped
 # presets are then found as the executable finds them (python/src/library.cpp).
-file(RELATIVE_PATH _shadelab_python_to_bin /${SHADELAB_PYTHON_INSTALL_DIR}/shadelab /${CMAKE_INSTALL_BINDIR})
-target_compile_definitions(_shadelab PRIVATE SHADELAB_PYTHON_TO_BINDIR="${_shadelab_python_to_bin}")
+target_compile_definitions(_shadelab PRIVATE SHADELAB_PYTHON_TO_BINDIR="${SHADELAB_PYTHON_TO_BINDIR}")

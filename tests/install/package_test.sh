@@ -23,6 +23,11 @@ grep -q "^Depends: .*libc6" <<< "$fields" || fail "Depends was not computed by d
 dpkg-deb -x "$deb" "$scratch/root"
 exe=$scratch/root/usr/bin/shadelab
 [[ -x $exe ]] || fail "the package has no usr/bin/shadelab"
+# The Python package where Debian's /usr/bin/python3 searches under /usr (when the module is built).
+if [[ -f $build/python/shadelab/__init__.py ]]; then
+    [[ -f $scratch/root/usr/lib/python3/dist-packages/shadelab/__init__.py ]] \
+        || fail "the package has no usr/lib/python3/dist-packages/shadelab: $(cd "$scratch/root" && find usr/lib -maxdepth 3)"
+fi
 for f in usr/share/man/man1/shadelab.1.gz usr/share/doc/shadelab/copyright usr/share/doc/shadelab/changelog.gz; do
     [[ -f $scratch/root/$f ]] || echo "note: the package lacks $f" >&2
 done
