@@ -11,7 +11,7 @@ Prints the numbers; exits 1 when a budget is exceeded.
 With --throughput it measures instead images/s for the same 1000 presets of
 examples/sweep_dask.py at 256x256, written as PNG files: `shadelab render
 --jobs 2` over the preset files, a Python loop of render() + write_image(), and
-the sweep on a LocalCluster of 2 workers; it prints docs/python.md's table.
+the sweep on a LocalCluster of 2 workers; it prints docs/BENCHMARKS.md's table.
 
 Usage: python_overhead.py [BUILD_DIR] [--throughput]   (default build/release)
 """
