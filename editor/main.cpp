@@ -1,6 +1,7 @@
 // shadelab: the material editor, and the same renderer on the command line.
 // With a subcommand it runs headless; with none (or with a FILE) it opens the editor.
 #include "editor/cli/commands.h"
+#include "editor/cli/conventions.h"
 #include "editor/cli/install_options.h"
 #include "editor/cli/parse_errors.h"
 
@@ -8,7 +9,6 @@
 #include "core/library/preset_library.h"
 #include "core/render/term_view.h"
 #include "editor/app.h"
-#include "editor/cli/conventions.h"
 #include "editor/cli/editor_input.h"
 #endif
 
@@ -17,7 +17,8 @@
 int main(int argc, char** argv) {
     using namespace shadelab::cli;
     CLI::App app{"Shadelab " SHADELAB_VERSION ": a Phong / Blinn-Phong material editor with a CPU renderer.\n"
-                 "Without a subcommand, opens the editor (on FILE, a preset file or a library name, if given).",
+                 "Without a subcommand, opens the editor (on FILE, if given: a preset file, a library name,\n"
+                 "or a glTF asset, whose materials it imports).",
                  "shadelab"};
     app.set_version_flag("--version", std::string("shadelab ") + SHADELAB_VERSION);
     app.require_subcommand(0, 1);
@@ -28,13 +29,16 @@ int main(int argc, char** argv) {
     add_export_command(app, exit_code);
     add_export_mtl_command(app, exit_code);
     add_install_options(app);
+    // -q/-v before any subcommand reach it (inherit_verbosity), and the editor.
+    Verbosity verbosity;
+    add_verbosity_flags(app, verbosity);
 #ifdef SHADELAB_HAS_GUI
     shadelab::editor::AppOptions editor;
     std::string size, file;
-    Verbosity verbosity;
     bool dry_run = false;
-    app.add_option("FILE", file, "Editor: open this preset (a file or a library name)");
-    CLI::Option* preset = app.add_option("--preset", editor.preset, "Editor: open this preset")->check(CLI::ExistingFile);
+    app.add_option("FILE", file, "Editor: open this preset (a file or a library name), or the materials of a glTF asset");
+    CLI::Option* preset =
+        app.add_option("--preset", editor.preset, "Editor: open this preset file (or glTF asset)")->check(CLI::ExistingFile);
     app.add_option("--screenshot", editor.screenshot, "Editor: save the window to this PNG once the preview is rendered, then exit");
     app.add_option("--frames", editor.frames, "Editor: with --screenshot, draw at least N frames first")->check(CLI::Range(1, 100000));
     app.add_option("--size", size, "Editor: the window size, WIDTHxHEIGHT");
@@ -43,7 +47,6 @@ int main(int argc, char** argv) {
                    "Editor: what the preview shows: combined (the default), ambient, diffuse, specular, emission, light<i>, "
                    "n_dot_l<i>, spec_cos<i>, f_att<i>, spot<i>, normal or overflow (i: a 0-based light index)");
     app.add_flag("--histogram", editor.histogram, "Editor: show the histogram of the preview's R, G, B under it");
-    add_verbosity_flags(app, verbosity);
     // Test hooks (with --screenshot): the preview texture's pixels, the widgets' rectangles.
     app.add_option("--dump-preview", editor.dump_preview)->group("");
     app.add_option("--dump-layout", editor.dump_layout)->group("");

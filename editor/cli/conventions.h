@@ -23,6 +23,13 @@ struct Verbosity {
 void add_verbosity_flags(CLI::App& command, bool& quiet, bool& verbose);
 inline void add_verbosity_flags(CLI::App& command, Verbosity& v) { add_verbosity_flags(command, v.quiet, v.verbose); }
 
+// Adds the -q/-v given before the subcommand (`shadelab -q render ...`,
+// `shadelab preset -v show gold`) to the subcommand's own; each subcommand's
+// callback calls it first. Throws CLI::ExcludesError when the two together ask
+// for both -q and -v.
+void inherit_verbosity(const CLI::App& command, bool& quiet, bool& verbose);
+inline void inherit_verbosity(const CLI::App& command, Verbosity& v) { inherit_verbosity(command, v.quiet, v.verbose); }
+
 // A status line or a warning, "shadelab COMMAND: text" on standard error, unless -q.
 void status(const Verbosity& v, std::string_view command, std::string_view text);
 // A line only -v prints.
@@ -41,7 +48,12 @@ struct ResolvedInput {
 // that opening it reports the missing file.
 ResolvedInput resolve_input(const std::string& input, const PresetLibrary& library);
 
-// The error for an input that is not found: "gold2: no such file, and no library preset by that name ...".
-std::string not_found_message(const std::string& input);
+// The error for an input that is neither a file nor a library preset, the
+// same in every subcommand: "gold2: no such file, and no library preset by
+// that name; did you mean 'gold'? (shadelab preset list shows the presets)",
+// the guess being the library name nearest to the text, if one is near.
+std::string not_found_message(const std::string& input, const PresetLibrary& library);
+// The library name nearest to `input` (editor/cli/parse_errors.h, nearest), or empty.
+std::string nearest_library_name(const std::string& input, const PresetLibrary& library);
 
 }  // namespace shadelab::cli

@@ -22,19 +22,17 @@ EditorInput editor_input(const std::string& input, const PresetLibrary& library,
         std::string names;
         for (const std::string& name : subcommands) names += (names.empty() ? "" : ", ") + name;
         const std::string guess = nearest(input, subcommands);
+        const std::string preset = guess.empty() ? nearest_library_name(input, library) : "";
         result.error = "'" + input + "' is not a subcommand, a file or a library preset; " +
-                       (guess.empty() ? "the subcommands are " + names : "did you mean '" + guess + "'?");
+                       (!guess.empty()    ? "did you mean '" + guess + "'?"
+                        : !preset.empty() ? "did you mean the library preset '" + preset + "'?"
+                                          : "the subcommands are " + names);
         return result;
     }
     const std::string ext = lower_extension(resolved.path);
-    if (ext == ".gltf" || ext == ".glb") {
-        // The editor's document is a preset: the glTF material becomes one first.
-        result.error = input + ": the editor opens presets; make one from the glTF first: shadelab import " + input +
-                       " -o " + std::filesystem::path(input).stem().string() + ".json";
-        return result;
-    }
-    if (ext != ".json") {
-        result.error = input + ": the editor opens a preset (.json) or a library name";
+    // A glTF asset opens as its materials, imported as presets (editor/session/session.h, open_gltf).
+    if (ext != ".json" && ext != ".gltf" && ext != ".glb") {
+        result.error = input + ": the editor opens a preset (.json), a glTF asset (.gltf, .glb) or a library name";
         return result;
     }
     result.preset = resolved.path;

@@ -29,10 +29,11 @@ struct ExportOptions {
 };
 
 int run_export(ExportOptions options) {
-    const ResolvedInput input = resolve_input(options.preset, PresetLibrary::from_environment());
+    const PresetLibrary library = PresetLibrary::from_environment();
+    const ResolvedInput input = resolve_input(options.preset, library);
     detail(options.verbosity, "export", input.how);
     if (!input.found) {
-        std::cerr << "shadelab export: " << not_found_message(options.preset) << "\n";
+        std::cerr << "shadelab export: " << not_found_message(options.preset, library) << "\n";
         return kExitBadInput;
     }
     options.preset = input.path;
@@ -113,7 +114,10 @@ void add_export_command(CLI::App& app, int& exit_code) {
     command->add_option("--metallic", options->metallic, "metallicFactor, 0 to 1 (default 0: kd and ks are kept exactly)")
         ->check(CLI::Range(0.0, 1.0));
     add_verbosity_flags(*command, options->verbosity);
-    command->callback([options, &exit_code] { exit_code = run_export(*options); });
+    command->callback([options, command, &exit_code] {
+        inherit_verbosity(*command, options->verbosity);
+        exit_code = run_export(*options);
+    });
 }
 
 }  // namespace shadelab::cli

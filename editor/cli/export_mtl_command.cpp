@@ -23,10 +23,11 @@ int run_export_mtl(const ExportMtlOptions& o) {
     const char* prefix = "shadelab export-mtl: ";
     Preset preset;
     std::vector<std::string> warnings;
-    const ResolvedInput input = resolve_input(o.preset, PresetLibrary::from_environment());
+    const PresetLibrary library = PresetLibrary::from_environment();
+    const ResolvedInput input = resolve_input(o.preset, library);
     detail(o.verbosity, "export-mtl", input.how);
     if (!input.found) {
-        std::cerr << prefix << not_found_message(o.preset) << "\n";
+        std::cerr << prefix << not_found_message(o.preset, library) << "\n";
         return kExitBadInput;
     }
     const bool is_file = !input.library;
@@ -72,7 +73,10 @@ void add_export_mtl_command(CLI::App& app, int& exit_code) {
     cmd->add_option("INPUT", o->preset, "A preset file, or a library name")->required();
     cmd->add_option("-o,--output", o->output, "The .mtl file to write (- for standard output)")->required();
     add_verbosity_flags(*cmd, o->verbosity);
-    cmd->callback([o, &exit_code] { exit_code = run_export_mtl(*o); });
+    cmd->callback([o, cmd, &exit_code] {
+        inherit_verbosity(*cmd, o->verbosity);
+        exit_code = run_export_mtl(*o);
+    });
 }
 
 }  // namespace shadelab::cli

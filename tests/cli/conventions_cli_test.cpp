@@ -61,6 +61,44 @@ TEST_F(Conventions, ALibraryNameWorksInEveryCommand) {
     }
 }
 
+TEST_F(Conventions, ANameThatIsNeitherAFileNorALibraryPresetGetsOneMessageEverywhere) {
+    const std::string near = "glod: no such file, and no library preset by that name; did you mean 'gold'? "
+                             "(shadelab preset list shows the presets)\n";
+    const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+        {"render", {"render", "glod", "-o", dir.path("x.png")}},
+        {"export", {"export", "glod", "-o", dir.path("x.glb")}},
+        {"export-mtl", {"export-mtl", "glod", "-o", dir.path("x.mtl")}},
+        {"import", {"import", "glod"}},
+        {"preset", {"preset", "show", "glod"}},
+        {"preset", {"preset", "save", "glod"}},
+    };
+    for (const auto& [prefix, command] : commands) {
+        const CommandResult r = run_shadelab(command);
+        EXPECT_EQ(r.exit_code, 2) << command[0];
+        EXPECT_EQ(r.err, "shadelab " + prefix + ": " + near) << command[0];
+        EXPECT_EQ(r.out, "") << command[0];
+    }
+    // validate reports it as one of its bad files; render renders the others.
+    CommandResult r = run_shadelab({"preset", "validate", "glod", "gold"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab preset: " + near + "shadelab preset: 1 of 2 files are not valid presets\n");
+    EXPECT_EQ(r.out, kShippedGold + ": ok\n");
+    r = run_shadelab({"render", "glod", "gold", "-o", dir.path("{name}.png"), "-q"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab render: " + near);
+    EXPECT_TRUE(std::filesystem::exists(dir.path("gold.png")));
+    // --scene is bad usage: nothing is rendered.
+    r = run_shadelab({"render", "gold", "--scene", "thre-point", "-o", dir.path("scene.png")});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab render: --scene thre-point: no such file, and no library preset by that name; "
+                     "did you mean 'three-point'? (shadelab preset list shows the presets)\n");
+    EXPECT_FALSE(std::filesystem::exists(dir.path("scene.png")));
+    // Far from every name: no guess.
+    r = run_shadelab({"render", "zzzzzzzz", "-o", dir.path("z.png")});
+    EXPECT_EQ(r.err, "shadelab render: zzzzzzzz: no such file, and no library preset by that name "
+                     "(shadelab preset list shows the presets)\n");
+}
+
 TEST_F(Conventions, AnExistingFileWinsOverALibraryNameAndVerboseSaysWhich) {
     // A file named "gold" in the working folder.
     const std::string own = dir.write("gold", R"({"shadelab": 1, "name": "Mine", "material": {"shininess": 7}})");
@@ -144,6 +182,45 @@ TEST_F(Conventions, QuietAndVerboseOnEveryCommand) {
     const CommandResult both = run_shadelab({"export-mtl", "gold", "-o", "-", "-q", "-v"});
     EXPECT_EQ(both.exit_code, 2);
     EXPECT_EQ(both.err, "shadelab export-mtl: --quiet excludes --verbose (shadelab export-mtl --help shows the usage)\n");
+}
+
+TEST_F(Conventions, QuietAndVerboseBeforeTheSubcommandReachIt) {
+    const std::vector<std::vector<std::string>> commands = {
+        {"render", "gold", "-o", dir.path("q.png"), "--size", "8"},
+        {"export", "gold", "-o", dir.path("q.glb")},
+        {"export-mtl", "gold", "-o", dir.path("q.mtl")},
+        {"import", kMtl, "-o", dir.path("lib"), "--force"},
+        {"preset", "show", "gold"},
+        {"preset", "validate", "gold"},
+    };
+    for (const auto& command : commands) {
+        // The plain run: -q and -v change no result, only what goes to standard error.
+        const CommandResult plain = run_shadelab(command);
+        ASSERT_EQ(plain.exit_code, 0) << command[0] << ": " << plain.err;
+        std::vector<std::string> quiet{"-q"}, verbose{"--verbose"};
+        quiet.insert(quiet.end(), command.begin(), command.end());
+        verbose.insert(verbose.end(), command.begin(), command.end());
+        const CommandResult q = run_shadelab(quiet);
+        EXPECT_EQ(q.exit_code, 0) << command[0] << ": " << q.err;
+        EXPECT_EQ(q.err, "") << command[0];
+        EXPECT_EQ(q.out, plain.out) << command[0] << ": -q changes no result";
+        const CommandResult v = run_shadelab(verbose);
+        EXPECT_EQ(v.exit_code, 0) << command[0] << ": " << v.err;
+        const std::string said = command[0] == "import" ? kMtl + ": the file " + kMtl
+                                                        : "gold: the shipped library preset " + kShippedGold;
+        EXPECT_NE(v.err.find(said), std::string::npos) << command[0] << ": " << v.err;
+        EXPECT_EQ(plain.err.find(said), std::string::npos) << command[0] << ": only -v says it";
+    }
+    // Between preset and its subcommand too.
+    CommandResult r = run_shadelab({"preset", "-v", "show", "gold"});
+    EXPECT_NE(r.err.find("gold: the shipped library preset " + kShippedGold), std::string::npos) << r.err;
+    // -q before and -v after (or the reverse) still say opposite things.
+    r = run_shadelab({"-q", "render", "gold", "-o", dir.path("q.png"), "-v"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "shadelab render: --quiet excludes --verbose (shadelab render --help shows the usage)\n");
+    r = run_shadelab({"-v", "preset", "-q", "list"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(starts_with(r.err, "shadelab preset: --quiet excludes --verbose")) << r.err;
 }
 
 TEST_F(Conventions, DidYouMeanForSubcommandsAndOptions) {
@@ -256,6 +333,11 @@ TEST_F(Conventions, AFileOrALibraryNameOpensInTheEditor) {
     r = run_shadelab({"no-such-thing", "--dry-run-editor"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_TRUE(starts_with(r.err, "shadelab: 'no-such-thing' is not a subcommand, a file or a library preset")) << r.err;
+    // A glTF asset opens too (the session imports its materials: tests/session/gltf_open_test.cpp).
+    ASSERT_EQ(run_shadelab({"export", "gold", "-o", dir.path("gold.glb")}).exit_code, 0);
+    r = run_shadelab({dir.path("gold.glb"), "--dry-run-editor"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out, "preset: " + dir.path("gold.glb") + "\n");
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // The pieces of the CLI's conventions that need no process: edit distance and
-// suggestions, JSON lines, and what `shadelab FILE` opens.
+// suggestions, JSON lines, what `shadelab FILE` opens, and the not-found message.
 #include "core/formats/json_text.h"
 #include "core/library/preset_library.h"
+#include "editor/cli/conventions.h"
 #include "editor/cli/editor_input.h"
 #include "editor/cli/parse_errors.h"
 
@@ -70,21 +71,39 @@ protected:
     const std::vector<std::string> subcommands{"render", "preset", "import", "export", "export-mtl"};
 };
 
-TEST_F(EditorInputTest, APresetFileOrALibraryName) {
+TEST_F(EditorInputTest, APresetFileALibraryNameOrAGltfAsset) {
     EXPECT_EQ(editor_input((root / "mine.json").string(), library(), subcommands).preset, (root / "mine.json").string());
     const EditorInput gold = editor_input("gold", library(), subcommands);
     EXPECT_EQ(gold.preset, (root / "shipped/materials/gold.json").string());
     EXPECT_EQ(gold.error, "");
+    // A glTF asset is opened as its materials (the session imports them).
+    const EditorInput glb = editor_input((root / "scene.glb").string(), library(), subcommands);
+    EXPECT_EQ(glb.preset, (root / "scene.glb").string());
+    EXPECT_EQ(glb.error, "");
 }
 
 TEST_F(EditorInputTest, MistakesSayWhatToDo) {
     EXPECT_EQ(editor_input("rendr", library(), subcommands).error,
               "'rendr' is not a subcommand, a file or a library preset; did you mean 'render'?");
-    const std::string glb = (root / "scene.glb").string();
-    EXPECT_EQ(editor_input(glb, library(), subcommands).error,
-              glb + ": the editor opens presets; make one from the glTF first: shadelab import " + glb + " -o scene.json");
+    EXPECT_EQ(editor_input("glod", library(), subcommands).error,
+              "'glod' is not a subcommand, a file or a library preset; did you mean the library preset 'gold'?");
+    const std::string txt = (root / "notes.txt").string();
+    std::ofstream(txt) << "not a preset";
+    EXPECT_EQ(editor_input(txt, library(), subcommands).error,
+              txt + ": the editor opens a preset (.json), a glTF asset (.gltf, .glb) or a library name");
     EXPECT_EQ(editor_input(root.string(), library(), subcommands).error,
               root.string() + ": is a folder; the editor opens one preset file");
+}
+
+TEST_F(EditorInputTest, NotFoundOffersTheNearestLibraryName) {
+    EXPECT_EQ(not_found_message("glod", library()),
+              "glod: no such file, and no library preset by that name; did you mean 'gold'? "
+              "(shadelab preset list shows the presets)");
+    EXPECT_EQ(not_found_message("chrome", library()),
+              "chrome: no such file, and no library preset by that name (shadelab preset list shows the presets)");
+    // A library that cannot be listed offers no guess, and still says what is missing.
+    EXPECT_EQ(not_found_message("glod", PresetLibrary(root / "none", root / "none-either")),
+              "glod: no such file, and no library preset by that name (shadelab preset list shows the presets)");
 }
 
 }  // namespace
