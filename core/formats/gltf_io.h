@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/model/mesh.h"
+#include "core/formats/light_units.h"
 #include "core/formats/preset_io.h"
 
 #include "core/formats/bounded_read.h"
@@ -32,6 +33,7 @@ struct GltfExportOptions {
     std::optional<Mesh> mesh;   // the preview mesh the material is shown on; none: material only
     bool lights = false;        // the scene's lights as KHR_lights_punctual, its camera as a glTF camera
     double metallic = 0.0;      // metallicFactor (docs/gltf.md: how kd and ks are solved for it)
+    LightUnits light_units = LightUnits::spec;  // how the lights' intensities are written (docs/gltf.md)
 };
 
 struct GltfExport {

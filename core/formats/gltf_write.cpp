@@ -123,7 +123,8 @@ glm::dquat look_rotation(glm::dvec3 forward, glm::dvec3 up) {
 void set_rotation(tinygltf::Node& node, const glm::dquat& q) { node.rotation = {q.x, q.y, q.z, q.w}; }
 
 // The scene's lights as KHR_lights_punctual and its camera as a glTF camera.
-std::vector<int> add_lights_and_camera(tinygltf::Model& model, const Scene& scene, std::vector<std::string>& warnings) {
+std::vector<int> add_lights_and_camera(tinygltf::Model& model, const Scene& scene, LightUnits units,
+                                       std::vector<std::string>& warnings) {
     std::vector<int> nodes;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
@@ -132,7 +133,8 @@ std::vector<int> add_lights_and_camera(tinygltf::Model& model, const Scene& scen
             warnings.push_back(field + ": disabled, not exported as a glTF light (it stays in the material's extras)");
             continue;
         }
-        // glTF lights have one colour in [0,1] and an intensity: Ld, split into its hue and its peak.
+        // glTF lights have one colour in [0,1] and an intensity: Ld, split into its hue and
+        // its peak, the peak in candela or lux giving the camera's target Phong's irradiance.
         const glm::dvec3 colour = light.diffuse * light.intensity;
         const double peak = std::max({colour.r, colour.g, colour.b});
         tinygltf::Light gltf_light;
@@ -152,11 +154,13 @@ std::vector<int> add_lights_and_camera(tinygltf::Model& model, const Scene& scen
         }
         gltf_light.color = peak > 0 ? std::vector<double>{colour.r / peak, colour.g / peak, colour.b / peak}
                                     : std::vector<double>{1, 1, 1};
-        gltf_light.intensity = peak;
+        const LightAtTarget at = light_at_target(light, scene);
+        gltf_light.intensity = gltf_light_intensity(peak, light.type, at, units);
         Value::Object extras;
         extras["diffuse"] = number_array({light.diffuse.r, light.diffuse.g, light.diffuse.b});
         extras["specular"] = number_array({light.specular.r, light.specular.g, light.specular.b});
         extras["intensity"] = Value(light.intensity);
+        extras["units"] = Value(std::string(light_units_name(units)));
         if (positional)
             extras["attenuation"] = Value(Value::Object{{"c1", Value(light.attenuation.c1)},
                                                         {"c2", Value(light.attenuation.c2)},
@@ -268,7 +272,7 @@ GltfExport export_gltf(const Preset& preset, const GltfExportOptions& options) {
     std::vector<int> roots;
     if (options.mesh) roots.push_back(add_mesh(model, *options.mesh));
     if (options.lights) {
-        const std::vector<int> more = add_lights_and_camera(model, scene, result.warnings);
+        const std::vector<int> more = add_lights_and_camera(model, scene, options.light_units, result.warnings);
         roots.insert(roots.end(), more.begin(), more.end());
     }
     if (!roots.empty()) {

@@ -25,6 +25,7 @@ struct ExportOptions {
     bool no_mesh = false;
     bool lights = false;
     double metallic = 0.0;
+    std::string light_units = "spec";
     Verbosity verbosity;
 };
 
@@ -54,6 +55,7 @@ int run_export(ExportOptions options) {
     gltf.binary = ext == ".glb";
     gltf.lights = options.lights;
     gltf.metallic = options.metallic;
+    gltf.light_units = *parse_light_units(options.light_units);  // CLI11 checked the name
     if (!options.no_mesh) {
         MeshSpec spec = preset.scene.value_or(Scene{}).mesh;
         std::filesystem::path base = std::filesystem::path(options.preset).parent_path();
@@ -112,6 +114,11 @@ void add_export_command(CLI::App& app, int& exit_code) {
                       "Also write the scene's lights (KHR_lights_punctual) and its camera");
     command->add_option("--metallic", options->metallic, "metallicFactor, 0 to 1 (default 0: kd and ks are kept exactly)")
         ->check(CLI::Range(0.0, 1.0));
+    command->add_option("--light-units", options->light_units,
+                        "How the lights' intensities are written: spec (candela and lux, the glTF specification's "
+                        "683 lm/W: Blender) or unitless (viewers that read the number as it is: three.js, the Khronos "
+                        "Sample Viewer); default spec")
+        ->check(CLI::IsMember({"spec", "unitless"}));
     add_verbosity_flags(*command, options->verbosity);
     command->callback([options, &exit_code] { exit_code = run_export(*options); });
 }

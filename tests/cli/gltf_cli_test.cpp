@@ -124,6 +124,29 @@ TEST(GltfCommands, ExportThenImportGivesThePresetBack) {
     }
 }
 
+// The first light's glTF intensity (the default rig's point light): the first "intensity"
+// after its extras' "units" (tinygltf writes keys in order: color, extras, intensity).
+double first_light_intensity(const std::string& gltf) {
+    const std::size_t units = gltf.find("\"units\"", gltf.find("\"KHR_lights_punctual\""));
+    const std::size_t at = gltf.find("\"intensity\"", units);
+    return std::strtod(gltf.c_str() + gltf.find(':', at) + 1, nullptr);
+}
+
+TEST(GltfCommands, LightUnitsSpecOrUnitless) {
+    TempDir dir;
+    // The default point light: strength 1, c1 = 1, d^2 = 34 to the target: 683 pi 34 cd, or pi 34.
+    ASSERT_EQ(run_shadelab({"export", kGold, "-o", dir.path("spec.gltf"), "--lights"}).exit_code, 0);
+    EXPECT_NEAR(first_light_intensity(read_file(dir.path("spec.gltf"))), 72954.0646, 1e-3);
+    const CommandResult unitless =
+        run_shadelab({"export", kGold, "-o", dir.path("unitless.gltf"), "--lights", "--light-units", "unitless"});
+    ASSERT_EQ(unitless.exit_code, 0) << unitless.err;
+    EXPECT_NEAR(first_light_intensity(read_file(dir.path("unitless.gltf"))), 106.814150, 1e-5);
+    const CommandResult bad = run_shadelab({"export", kGold, "-o", dir.path("w.gltf"), "--light-units", "watts"});
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("--light-units"), std::string::npos) << bad.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path("w.gltf")));
+}
+
 TEST(GltfCommands, ImportListsTheMaterialsWhenTheChoiceIsAmbiguous) {
     TempDir dir;
     const std::string file = dir.write("two.gltf", R"({"asset": {"version": "2.0"}, "materials": [

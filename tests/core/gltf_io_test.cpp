@@ -115,7 +115,11 @@ TEST(GltfExport, StructureReadBackIndependently) {
         EXPECT_EQ(lights[0]["type"], "point");
         EXPECT_EQ(lights[0]["extras"]["attenuation"]["c1"].get<double>(), 1.0);
         EXPECT_EQ(lights[1]["type"], "directional");
-        EXPECT_DOUBLE_EQ(lights[1]["intensity"].get<double>(), 0.3);
+        // Candela and lux (docs/gltf.md): the default point light, strength 1, c1 = 1, at
+        // sqrt(3^2 + 3^2 + 4^2) from the target: 683 pi 34; the directional light, 0.3: 683 pi 0.3.
+        EXPECT_NEAR(lights[0]["intensity"].get<double>(), 72954.0646, 1e-3);
+        EXPECT_EQ(lights[0]["extras"]["units"], "spec");
+        EXPECT_NEAR(lights[1]["intensity"].get<double>(), 643.7123348, 1e-6);
         ASSERT_EQ(j["cameras"].size(), 1u);
         EXPECT_NEAR(j["cameras"][0]["perspective"]["yfov"].get<double>(), 35.0 * M_PI / 180.0, 1e-15);
     }
