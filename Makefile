@@ -16,6 +16,8 @@ PACKAGES := build-essential cmake ninja-build pkg-config \
 TEST_PACKAGES := libgtest-dev libosmesa6-dev xvfb xauth xdotool imagemagick clang libclang-rt-14-dev man-db dpkg-dev python3-pytest python3-distributed
 # bench/: Google Benchmark and OSMesa (the llvmpipe reference).
 BENCH_PACKAGES := libbenchmark-dev libosmesa6-dev time
+# make look: Blender, the glTF client the exports are measured in (docs/gltf.md).
+LOOK_PACKAGES := blender
 # make deb: dpkg-shlibdeps (dpkg-dev) computes Depends; lintian checks the package.
 DEB_PACKAGES := dpkg-dev lintian
 # make install: where to. DESTDIR, when set, is prepended (staged installs).
@@ -24,7 +26,7 @@ PREFIX ?= /usr/local
 # Debian's only where the machine has no node of its own.
 NODE_PACKAGES := $(if $(shell command -v node 2>/dev/null),,nodejs npm)
 
-.PHONY: all deps test-deps test-packages bench-deps deb-deps build run install deb test test-release test-asan test-tsan test-fuzz tsan fuzz debug bench clean
+.PHONY: look all deps test-deps test-packages bench-deps deb-deps build run install deb test test-release test-asan test-tsan test-fuzz tsan fuzz debug bench clean
 
 # ThreadSanitizer covers the code that runs on worker threads.
 TSAN_TARGETS := core_tests
@@ -139,6 +141,16 @@ bench: bench-deps build/release/build.ninja
 	./build/release/bench/shadelab_peak_memory 2048
 	cmake --build --preset release -j $(JOBS) --target shadelab shadelab_oiio && bench/startup.sh build/release/editor/shadelab
 	cmake --build --preset release -j $(JOBS) --target shadelab_python && /usr/bin/python3 bench/python_overhead.py build/release
+
+# How the 24 classic materials' glTF exports look in Blender's Cycles against Shadelab's
+# own render, per mapping (docs/gltf.md, "Measured in Blender"; never run by `make test`,
+# whose GltfLookInBlender test is its three-material version). About 5 minutes on 2 cores.
+LOOK_ARGS ?= --mappings shadelab,present,obj2gltf,assimp
+look: deps build/release/build.ninja
+	$(call apt_install,$(LOOK_PACKAGES))
+	cmake --build --preset release -j $(JOBS) --target shadelab
+	set -o pipefail; nice blender -b --factory-startup --python-exit-code 2 -P tools/look/look.py -- \
+	  --shadelab build/release/editor/shadelab --out build/release/look $(LOOK_ARGS) | grep '^look\|^|'
 
 debug: deps build/debug/build.ninja
 	cmake --build --preset debug -j $(JOBS)

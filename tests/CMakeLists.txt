@@ -116,3 +116,10 @@ if(SHADELAB_TEST_OSMESA_FOUND)
 else()
   message(STATUS "OSMesa not found: tests/opengl is not built (make test installs libosmesa6-dev)")
 endif()
+
+# The look in a real glTF client (docs/gltf.md, "Measured in Blender"): three classic
+# materials rendered by Blender's Cycles from the exported file, compared with Shadelab's
+# render. Reported as skipped where Blender is not installed (`make look` installs it).
+add_test(NAME GltfLookInBlender
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/look/look_small.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:shadelab>)
+set_tests_properties(GltfLookInBlender PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)

@@ -56,6 +56,11 @@ double shininess_from_roughness(double roughness, SpecularModel model) {
     return model == SpecularModel::phong ? n_b / 4.0 : n_b;
 }
 
+double specular_lobe_scale(double shininess, SpecularModel model) {
+    // 4 alpha^2 with alpha^2 = 2 / (n_b + 2), the width correspondence above.
+    return 8.0 / (blinn_phong_exponent(shininess, model) + 2.0);
+}
+
 Mapped<PbrFactors> phong_to_pbr(const Material& material, SpecularModel model, double metallic) {
     Mapped<PbrFactors> out;
     std::vector<std::string>& warnings = out.warnings;
@@ -63,17 +68,19 @@ Mapped<PbrFactors> phong_to_pbr(const Material& material, SpecularModel model, d
     f.metallic = clamped(metallic, 0.0, 1.0, "metallicFactor", warnings);
     const double m = f.metallic;
     const double f0_dielectric = dielectric_f0(f.ior);
+    const double scale = specular_lobe_scale(material.shininess, model);
     for (int i = 0; i < 3; ++i) {
+        const double ks = scale * material.ks[i];  // the lobe's F0 giving Phong's peak
         double base, f0;
         if (m < 1.0) {
-            // diffuse = base (1 - m) = kd;  F0 = (1 - m) F0_d + m base = ks.
+            // diffuse = base (1 - m) = kd;  F0 = (1 - m) F0_d + m base = s ks.
             base = material.kd[i] / (1.0 - m);
             base = clamped(base, 0.0, 1.0, channel("baseColorFactor", i), warnings);
-            f0 = (material.ks[i] - m * base) / (1.0 - m);
+            f0 = (ks - m * base) / (1.0 - m);
             f0 = clamped(f0, 0.0, 1.0, channel("specularColorFactor", i) + " (as F0)", warnings);
         } else {
-            // A pure metal has no diffuse term: F0 = base = ks.
-            base = clamped(material.ks[i], 0.0, 1.0, channel("baseColorFactor", i), warnings);
+            // A pure metal has no diffuse term: F0 = base = s ks.
+            base = clamped(ks, 0.0, 1.0, channel("baseColorFactor", i), warnings);
             f0 = 0.0;
         }
         f.base_color[i] = base;
@@ -100,17 +107,6 @@ Mapped<Material> pbr_to_phong(const PbrFactors& factors, SpecularModel model) {
     }
     // KHR_materials_ior: ior = 0 is an infinitely dense medium, F0 = 1.
     const double f0_dielectric = ior == 0.0 ? 1.0 : dielectric_f0(ior);
-    for (int i = 0; i < 3; ++i) {
-        const double base = clamped(factors.base_color[i], 0.0, 1.0, channel("baseColorFactor", i), warnings);
-        const double color = clamped(factors.specular_color[i], 0.0, HUGE_VAL, channel("specularColorFactor", i), warnings);
-        const double f0 = std::min(f0_dielectric * color, 1.0) * specular;
-        material.kd[i] = base * (1.0 - m);
-        material.ks[i] = std::clamp((1.0 - m) * f0 + m * base, 0.0, 1.0);
-    }
-    material.ka = material.kd;
-    if (factors.base_color.a < 1.0)
-        warnings.push_back("baseColorFactor[3]: alpha " + number(factors.base_color.a) +
-                           " has no Phong equivalent and is ignored");
     const double r = clamped(factors.roughness, 0.0, 1.0, "roughnessFactor", warnings);
     const double n = shininess_from_roughness(r, model);
     if (!(n <= kMaxShininess)) {
@@ -124,6 +120,23 @@ Mapped<Material> pbr_to_phong(const PbrFactors& factors, SpecularModel model) {
     } else {
         material.shininess = n;
     }
+    const double scale = specular_lobe_scale(material.shininess, model);
+    for (int i = 0; i < 3; ++i) {
+        const double base = clamped(factors.base_color[i], 0.0, 1.0, channel("baseColorFactor", i), warnings);
+        const double color = clamped(factors.specular_color[i], 0.0, HUGE_VAL, channel("specularColorFactor", i), warnings);
+        const double f0 = std::min(f0_dielectric * color, 1.0) * specular;
+        material.kd[i] = base * (1.0 - m);
+        material.ks[i] = ((1.0 - m) * f0 + m * base) / scale;
+        if (material.ks[i] > 1.0) {
+            warnings.push_back(channel("ks", i) + ": F0 " + number((1.0 - m) * f0 + m * base) + " at roughness " +
+                               number(r) + " is a highlight brighter than Phong's ks can hold, clamped to 1");
+            material.ks[i] = 1.0;
+        }
+    }
+    material.ka = material.kd;
+    if (factors.base_color.a < 1.0)
+        warnings.push_back("baseColorFactor[3]: alpha " + number(factors.base_color.a) +
+                           " has no Phong equivalent and is ignored");
     return out;
 }
 

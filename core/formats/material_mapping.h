@@ -41,6 +41,12 @@ double roughness_from_shininess(double shininess, SpecularModel model);
 // r = 0 gives +infinity and r = 1 gives 0: callers clamp (pbr_to_phong does).
 double shininess_from_roughness(double roughness, SpecularModel model);
 
+// The factor from Phong's ks to the F0 of the microfacet lobe of the same width whose
+// highlight has Phong's peak (docs/gltf.md, "The specular lobe's peak and energy"): at
+// the mirror direction the GGX lobe reflects F0 D(0) pi / 4 = F0 / (4 alpha^2) of the
+// light, where Phong reflects ks, so F0 = 4 alpha^2 ks = 8 / (n_b + 2) ks.
+double specular_lobe_scale(double shininess, SpecularModel model);
+
 // The smallest and largest shininess an imported material gets (the preset
 // format accepts (0, 1e6]).
 inline constexpr double kMinImportedShininess = 1e-3;
@@ -55,13 +61,13 @@ struct Mapped {
 // Phong -> glTF. glTF's material is diffuse = base (1 - metallic) and
 // F0 = mix(F0_dielectric, base, metallic) with F0_dielectric =
 // min(0.04 specularColor, 1) specular (KHR_materials_specular). Solved for
-// diffuse = kd and F0 = ks at the chosen `metallic`; metallic 0 (the default)
-// gives base = kd and specularColor = ks / 0.04 exactly. Values outside
+// diffuse = kd and F0 = s ks (s = specular_lobe_scale) at the chosen `metallic`;
+// metallic 0 (the default) gives base = kd and specularColor = s ks / 0.04 exactly. Values outside
 // glTF's ranges are clamped, each with a warning naming the glTF field.
 Mapped<PbrFactors> phong_to_pbr(const Material& material, SpecularModel model, double metallic = 0.0);
 
 // glTF -> Phong, the inverse of phong_to_pbr: kd = base (1 - metallic),
-// ks = mix(F0_dielectric, base, metallic), n from roughness, and ka = kd
+// ks = mix(F0_dielectric, base, metallic) / s, n from roughness, and ka = kd
 // (glTF has no ambient coefficient; ambient light is taken to be reflected
 // like diffuse light, as OpenGL's GL_AMBIENT_AND_DIFFUSE colour material does).
 Mapped<Material> pbr_to_phong(const PbrFactors& factors, SpecularModel model);

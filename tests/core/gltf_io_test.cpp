@@ -86,9 +86,9 @@ TEST(GltfExport, StructureReadBackIndependently) {
         EXPECT_GE(specular["specularFactor"].get<double>(), 0.0);
         EXPECT_LE(specular["specularFactor"].get<double>(), 1.0);
         for (int i = 0; i < 3; ++i) EXPECT_GE(specular["specularColorFactor"][i].get<double>(), 0.0);
-        // F0 = 0.04 specularColorFactor specularFactor = ks.
+        // F0 = 0.04 specularColorFactor specularFactor = ks times the lobe scale 8 / (4 * 51.2 + 2).
         EXPECT_NEAR(0.04 * specular["specularColorFactor"][0].get<double>() * specular["specularFactor"].get<double>(),
-                    0.628281, 1e-12);
+                    0.628281 * 8 / 206.8, 1e-12);
         // The exact Phong parameters, in the preset format.
         const Json& extras = m["extras"];
         EXPECT_EQ(extras["shadelab"], 1);
@@ -258,19 +258,20 @@ TEST(GltfImport, AnotherToolsMaterialsByTheInverseMapping) {
     EXPECT_EQ(m[0].preset->name, "red plastic");
     EXPECT_EQ(red.kd, glm::dvec3(0.8, 0.1, 0.1));
     EXPECT_EQ(red.ka, red.kd);
-    EXPECT_NEAR(red.ks.g, 0.04, 1e-15);
+    EXPECT_NEAR(red.ks.g, 0.16, 1e-15);  // F0 0.04 over the lobe scale 8 / (4 * 7.5 + 2)
     EXPECT_DOUBLE_EQ(red.shininess, 7.5);  // (2 / 0.0625 - 2) / 4
 
     const Material& gold = *m[1].preset->material;  // metallicFactor defaults to 1
     EXPECT_EQ(gold.kd, glm::dvec3(0.0));
-    EXPECT_EQ(gold.ks, glm::dvec3(1, 0.78, 0.34));
+    EXPECT_EQ(gold.ks, glm::dvec3(1, 1, 1));  // F0 over the lobe scale 8 / 512 is above 1: clamped
     EXPECT_DOUBLE_EQ(gold.shininess, 127.5);
 
-    // ior 2: F0 = (1/3)^2 = 1/9; ks = min(F0 color, 1) * 0.5; roughness defaults to 1: n raised to the minimum.
+    // ior 2: F0 = (1/3)^2 = 1/9; F0_d = min(F0 color, 1) * 0.5; roughness defaults to 1: n raised to
+    // the minimum 0.001, whose lobe scale is 8 / (0.004 + 2); ks = F0_d over it.
     const Material& coated = *m[2].preset->material;
-    EXPECT_NEAR(coated.ks.r, 0.5 / 9.0, 1e-15);
-    EXPECT_NEAR(coated.ks.g, 0.25 / 9.0, 1e-15);
-    EXPECT_NEAR(coated.ks.b, 0.125 / 9.0, 1e-15);
+    EXPECT_NEAR(coated.ks.r, 0.5 / 9.0 * 2.004 / 8, 1e-15);
+    EXPECT_NEAR(coated.ks.g, 0.25 / 9.0 * 2.004 / 8, 1e-15);
+    EXPECT_NEAR(coated.ks.b, 0.125 / 9.0 * 2.004 / 8, 1e-15);
     EXPECT_EQ(coated.shininess, kMinImportedShininess);
 
     EXPECT_EQ(m[3].preset->name, "glTF material 3");

@@ -67,6 +67,17 @@ TEST(MaterialMapping, DielectricReflectanceOfGltfsDefaultIor) {
     EXPECT_DOUBLE_EQ(dielectric_f0(1.0), 0.0);
 }
 
+TEST(MaterialMapping, SpecularLobeScaleIsFourAlphaSquared) {
+    // Phong n = 51.2: n_b = 204.8, alpha^2 = 2 / 206.8, 4 alpha^2 = 8 / 206.8 = 0.038684719...
+    EXPECT_NEAR(specular_lobe_scale(51.2, SpecularModel::phong), 0.0386847195357834, 1e-15);
+    EXPECT_DOUBLE_EQ(specular_lobe_scale(1.5, SpecularModel::phong), 1.0);  // n_b = 6: 8 / 8
+    EXPECT_DOUBLE_EQ(specular_lobe_scale(30.0, SpecularModel::blinn_phong), 0.25);  // 8 / 32
+    // 4 r^4 of the roughness the width gives.
+    for (double n : {1.0, 10.0, 128.0})
+        EXPECT_NEAR(specular_lobe_scale(n, SpecularModel::phong), 4 * std::pow(roughness_from_shininess(n, SpecularModel::phong), 4),
+                    1e-14);
+}
+
 TEST(MaterialMapping, DielectricExportKeepsKdAndKsExactly) {
     Material gold;  // the default material is the preset example's gold
     const Mapped<PbrFactors> m = phong_to_pbr(gold, SpecularModel::phong);
@@ -74,10 +85,10 @@ TEST(MaterialMapping, DielectricExportKeepsKdAndKsExactly) {
     EXPECT_EQ(m.value.metallic, 0.0);
     EXPECT_EQ(m.value.base_color, glm::dvec4(0.75164, 0.60648, 0.22648, 1.0));
     EXPECT_EQ(m.value.specular, 1.0);
-    // F0 = min(0.04 specularColor, 1) specular = ks.
-    EXPECT_NEAR(m.value.specular_color.r, 0.628281 / 0.04, 1e-12);
-    EXPECT_NEAR(m.value.specular_color.g, 0.555802 / 0.04, 1e-12);
-    EXPECT_NEAR(m.value.specular_color.b, 0.366065 / 0.04, 1e-12);
+    // F0 = min(0.04 specularColor, 1) specular = ks 8 / 206.8 (n = 51.2: the lobe's peak is Phong's).
+    EXPECT_NEAR(m.value.specular_color.r, 0.628281 * 8 / 206.8 / 0.04, 1e-12);
+    EXPECT_NEAR(m.value.specular_color.g, 0.555802 * 8 / 206.8 / 0.04, 1e-12);
+    EXPECT_NEAR(m.value.specular_color.b, 0.366065 * 8 / 206.8 / 0.04, 1e-12);
     EXPECT_NEAR(m.value.roughness, 0.31359553122785805, 1e-15);
 }
 
@@ -85,6 +96,7 @@ TEST(MaterialMapping, FullyMetallicExportUsesKsAsTheBaseColourAndSaysKdIsLost) {
     Material m;
     m.kd = {0.2, 0.3, 0.4};
     m.ks = {0.9, 0.8, 0.1};
+    m.shininess = 1.5;  // n_b = 6: the lobe scale 8 / (6 + 2) is 1, F0 = ks
     const Mapped<PbrFactors> out = phong_to_pbr(m, SpecularModel::phong, 1.0);
     EXPECT_EQ(out.value.metallic, 1.0);
     EXPECT_EQ(out.value.base_color, glm::dvec4(0.9, 0.8, 0.1, 1.0));
@@ -96,6 +108,7 @@ TEST(MaterialMapping, HalfMetallicExportSolvesAndClampsEachChannel) {
     Material m;
     m.kd = {0.4, 0.6, 0.1};
     m.ks = {0.5, 0.5, 0.5};
+    m.shininess = 1.5;  // the lobe scale is 1: F0 = ks
     // metallic 0.5: base = kd / 0.5 = (0.8, 1.2 -> 1, 0.2); F0_d = (ks - 0.5 base) / 0.5 = (0.2, 0 (after the clamp of base: (0.5-0.5)/0.5), 0.8).
     const Mapped<PbrFactors> out = phong_to_pbr(m, SpecularModel::phong, 0.5);
     EXPECT_DOUBLE_EQ(out.value.base_color.r, 0.8);
@@ -118,7 +131,7 @@ TEST(MaterialMapping, InverseOfAnotherToolsDielectric) {
     EXPECT_TRUE(out.warnings.empty());
     EXPECT_EQ(out.value.kd, glm::dvec3(0.8, 0.2, 0.1));
     EXPECT_EQ(out.value.ka, out.value.kd);
-    EXPECT_NEAR(out.value.ks.r, 0.04, 1e-15);  // glTF's dielectric F0
+    EXPECT_NEAR(out.value.ks.r, 0.16, 1e-15);  // glTF's dielectric F0 0.04 over the lobe scale 8 / (30 + 2)
     EXPECT_DOUBLE_EQ(out.value.shininess, 7.5);  // (2 / 0.5^4 - 2) / 4
 }
 
@@ -126,11 +139,19 @@ TEST(MaterialMapping, InverseOfAMetal) {
     PbrFactors f;
     f.base_color = {1.0, 0.78, 0.34, 1.0};
     f.metallic = 1.0;
-    f.roughness = 0.25;
+    f.roughness = 1.0 / std::sqrt(2.0);  // r^4 = 1/4: n_b = 6, the lobe scale 8 / 8 = 1
     const Mapped<Material> out = pbr_to_phong(f, SpecularModel::phong);
     EXPECT_EQ(out.value.kd, glm::dvec3(0.0));
-    EXPECT_EQ(out.value.ks, glm::dvec3(1.0, 0.78, 0.34));
-    EXPECT_DOUBLE_EQ(out.value.shininess, 127.5);  // (2 / 0.25^4 - 2) / 4 = (512 - 2) / 4
+    EXPECT_NEAR(out.value.ks.r, 1.0, 1e-14);
+    EXPECT_NEAR(out.value.ks.g, 0.78, 1e-14);
+    EXPECT_NEAR(out.value.ks.b, 0.34, 1e-14);
+    EXPECT_NEAR(out.value.shininess, 1.5, 1e-14);
+    // Smoother (roughness 0.25, n = 127.5, scale 8 / 512): F0 1 is a highlight 64 times brighter than ks = 1.
+    f.roughness = 0.25;
+    const Mapped<Material> smooth = pbr_to_phong(f, SpecularModel::phong);
+    EXPECT_DOUBLE_EQ(smooth.value.shininess, 127.5);
+    EXPECT_EQ(smooth.value.ks, glm::dvec3(1.0));
+    EXPECT_EQ(smooth.warnings.size(), 3u);
 }
 
 TEST(MaterialMapping, InverseWithSpecularExtension) {
