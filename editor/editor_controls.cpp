@@ -104,8 +104,14 @@ void Editor::draw_compare_tab() {
 
 void Editor::draw_export_tab() {
     ui::ExportPanelState& state = panels_.export_;
-    const std::optional<std::filesystem::path> chosen =
-        ui::export_panel(state, std::vector<ExportFormat>(std::begin(kExportFormats), std::end(kExportFormats)));
+    std::optional<LookPreview> look;
+    if (state.format == ExportFormat::gltf || state.format == ExportFormat::glb) {
+        // 40 x 40 pixels of two closed-form BRDFs: cheap enough to redraw every frame.
+        const Model& model = session_.document().model();
+        look = gltf_look_preview(model.material, model.scene.render.specular_model, 40);
+    }
+    const std::optional<std::filesystem::path> chosen = ui::export_panel(
+        state, std::vector<ExportFormat>(std::begin(kExportFormats), std::end(kExportFormats)), look ? &*look : nullptr);
     if (!chosen) return;
     const std::filesystem::path& path = *chosen;
     const Preset preset = relative_to(session_.document().to_preset(), path.parent_path());

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/formats/export_format.h"
+#include "core/formats/gltf_look.h"
 #include "ui/file_browser.h"
 
 #include <filesystem>
@@ -24,6 +25,8 @@ struct ExportPanelState {
 };
 
 // Returns the path to write when the user presses Export (or Enter in the name field).
-std::optional<std::filesystem::path> export_panel(ExportPanelState& state, const std::vector<ExportFormat>& formats);
+// For glTF, `look` (when given) is shown: the material by Phong beside the exported one.
+std::optional<std::filesystem::path> export_panel(ExportPanelState& state, const std::vector<ExportFormat>& formats,
+                                                  const LookPreview* look = nullptr);
 
 }  // namespace shadelab::ui
