@@ -144,7 +144,7 @@ bench: bench-deps build/release/build.ninja
 
 # How the 24 classic materials' glTF exports look in Blender's Cycles against Shadelab's
 # own render, per mapping (docs/gltf.md, "Measured in Blender"; never run by `make test`,
-# whose GltfLookInBlender test is its three-material version). About 5 minutes on 2 cores.
+# whose GltfLookInBlender test is its three-material version). About 6 minutes on 2 busy cores.
 LOOK_ARGS ?= --mappings shadelab,present,obj2gltf,assimp
 look: deps build/release/build.ninja
 	$(call apt_install,$(LOOK_PACKAGES))
