@@ -1,4 +1,5 @@
 // Pixel inspector: the seed's equation at one pixel, term by term.
+#include "core/render/display.h"
 #include "core/render/image.h"
 #include "ui/panels.h"
 
@@ -94,8 +95,9 @@ void inspector_panel(const std::optional<PixelProbe>& probe, const Scene& scene,
         colour_row("I", "La·ka + Σ f_att·[Ld·kd·max(N·L,0) + Ls·ks·spec]: the sum of the rows above.", probe->radiance);
         colour_row("shown", scene.render.overflow == Overflow::clamp ? "I clamped to [0,1]." : "I divided by the image's largest channel value.",
                    shown);
-        row("bytes", "round(255·I), no gamma.", "(%d, %d, %d)", to_display_byte(shown.x), to_display_byte(shown.y),
-            to_display_byte(shown.z));
+        const ColorSpace space = scene.render.color_space;
+        row("bytes", space == ColorSpace::linear ? "round(255·sRGB(I)): linear light, sRGB-encoded." : "round(255·I), no gamma.",
+            "(%d, %d, %d)", display_byte(shown.x, space), display_byte(shown.y, space), display_byte(shown.z, space));
         ImGui::EndTable();
     }
 }

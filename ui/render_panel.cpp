@@ -39,6 +39,7 @@ void render_panel(PanelContext& ctx, Scene& scene, RenderPanelState& state) {
     enum_combo(ctx, "specular model", render.specular_model, preset_field("scene.render.specular_model"));
     enum_combo(ctx, "viewer", render.viewer, preset_field("scene.render.viewer"));
     enum_combo(ctx, "overflow", render.overflow, preset_field("scene.render.overflow"));
+    enum_combo(ctx, "color space", render.color_space, preset_field("scene.render.color_space"));
     checkbox(ctx, "perspective-correct", render.perspective_correct, preset_field("scene.render.perspective_correct"));
     checkbox(ctx, "attenuation limit", render.attenuation_limit, preset_field("scene.render.attenuation_limit"));
     checkbox(ctx, "two-sided", render.two_sided, preset_field("scene.render.two_sided"));

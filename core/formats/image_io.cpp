@@ -8,6 +8,7 @@
 #include "core/formats/oiio/oiio_api.h"
 #include "core/formats/oiio_loader.h"
 #include "core/formats/png_io.h"
+#include "core/render/display.h"
 
 #include <algorithm>
 #include <fstream>
@@ -21,6 +22,7 @@ namespace {
 
 constexpr const char* kPresetAttribute = "shadelab:preset";
 constexpr const char* kSoftware = "Shadelab";
+constexpr const char* kDisplayTag = "sRGB";                  // integer samples: sRGB-encoded display values
 
 bool is_png(const std::filesystem::path& path) { return lower_extension(path) == ".png"; }
 
@@ -103,16 +105,19 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
     static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "Image pixels are packed RGB floats");
     std::vector<std::uint8_t> bytes;
     std::vector<std::uint16_t> words;
+    const bool linear = options.color_space == ColorSpace::linear;
     const void* data = image.pixels.data();
     if (bits == 16) {
         words.reserve(3 * image.pixels.size());
         for (const glm::vec3& p : image.pixels)
-            for (int c = 0; c < 3; ++c) words.push_back(static_cast<std::uint16_t>(std::clamp(p[c], 0.0f, 1.0f) * 65535.0f + 0.5f));
+            for (int c = 0; c < 3; ++c)
+                words.push_back(linear ? to_srgb_word(p[c])
+                                       : static_cast<std::uint16_t>(std::clamp(p[c], 0.0f, 1.0f) * 65535.0f + 0.5f));
         data = words.data();
     } else if (bits == 8) {
         bytes.reserve(3 * image.pixels.size());
         for (const glm::vec3& p : image.pixels)
-            for (int c = 0; c < 3; ++c) bytes.push_back(to_display_byte(std::clamp(p[c], 0.0f, 1.0f)));
+            for (int c = 0; c < 3; ++c) bytes.push_back(display_byte(std::clamp(p[c], 0.0f, 1.0f), options.color_space));
         data = bytes.data();
     }
 
@@ -123,11 +128,12 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
             spec.width = image.width;
             spec.height = image.height;
             spec.bits = bits;
-            spec.color_space = options.color_space;  // display values, shown as they are
+            // Classic or linear, the samples are sRGB-encoded display values: shown as they are.
+            spec.color_space = kDisplayTag;
             // The same text as ever; the preset is UTF-8, which PNG keeps in iTXt only.
             if (!options.preset_json.empty()) spec.texts.push_back({kPresetAttribute, options.preset_json, true});
             spec.texts.push_back({"Software", kSoftware, false});
-            if (!options.color_space.empty()) spec.texts.push_back({"oiio:ColorSpace", options.color_space, false});
+            spec.texts.push_back({"oiio:ColorSpace", kDisplayTag, false});
             try {
                 write_png(file.temp_path(), spec, data);
             } catch (const PngError& e) {
@@ -136,8 +142,10 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
         } else {
             Message message;
             const int type = bits == 32 ? SHADELAB_OIIO_FLOAT : bits == 16 ? SHADELAB_OIIO_UINT16 : SHADELAB_OIIO_UINT8;
+            // Integer samples are display values (OpenImageIO's "sRGB"); float ones keep no tag.
+            const std::string tag = kDisplayTag;
             if (!oiio->write(name.c_str(), file.temp_path().c_str(), image.width, image.height, type, data,
-                             options.preset_json.c_str(), options.color_space.c_str(), message.text, sizeof message.text))
+                             options.preset_json.c_str(), tag.c_str(), message.text, sizeof message.text))
                 throw ImageIoError(message.text);
         }
         file.commit();

@@ -4,6 +4,7 @@
 // an ImageIoError that names the format and where the module was looked for.
 #pragma once
 
+#include "core/model/model.h"
 #include "core/render/image.h"
 
 #include <filesystem>
@@ -27,12 +28,14 @@ bool is_float_format(const std::filesystem::path& path);
 struct ImageWriteOptions {
     int bits = 8;                // 8 or 16 for integer formats that support both (PNG, TIFF)
     std::string preset_json;     // stored in the file's metadata when not empty
-    // Integer formats: how the values are tagged. The bytes are always round(255 I),
-    // unencoded; "sRGB" says they are display values, to be shown as they are (as
-    // the editor's preview and a fixed-function OpenGL window show them), so image
-    // viewers do not brighten them as a "Linear" (gAMA 1.0) tag would make them do.
-    std::string color_space = "sRGB";
+    // What the image's values are (docs/model.md, "What the numbers are"). classic:
+    // display values, written to integer formats as round(max I); linear: linear
+    // light, written to integer formats as round(max encode_srgb(I)). Either way
+    // integer files are tagged sRGB, so that viewers show them as they are; float
+    // formats keep the values.
+    ColorSpace color_space = ColorSpace::classic;
 };
+
 
 // Writes atomically: a temporary file beside `path`, then a rename, so an
 // existing file is replaced whole or left as it was. A device or a pipe

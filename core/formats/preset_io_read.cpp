@@ -210,7 +210,7 @@ MeshSpec read_mesh(Reader& r, const Json& m, MeshSpec mesh) {
 RenderSettings read_render(Reader& r, const Json& s, RenderSettings rs) {
     r.expect_object(s, "scene.render", "/scene/render",
                     {"width", "height", "background", "shading", "specular_model", "viewer", "overflow",
-                     "perspective_correct", "attenuation_limit", "two_sided"});
+                     "perspective_correct", "attenuation_limit", "two_sided", "color_space"});
     const Field& width = field("scene.render.width");
     const Field& height = field("scene.render.height");
     r.optional_field(s, "width", [&](const Json& v) { rs.width = r.integer(v, "scene.render.width", width, int(width.min)); });
@@ -239,6 +239,9 @@ RenderSettings read_render(Reader& r, const Json& s, RenderSettings rs) {
         rs.attenuation_limit = r.boolean(v, "scene.render.attenuation_limit");
     });
     r.optional_field(s, "two_sided", [&](const Json& v) { rs.two_sided = r.boolean(v, "scene.render.two_sided"); });
+    r.optional_field(s, "color_space", [&](const Json& v) {
+        rs.color_space = r.enumeration<ColorSpace>(v, "scene.render.color_space", field("scene.render.color_space"));
+    });
     return rs;
 }
 

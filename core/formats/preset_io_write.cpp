@@ -1,5 +1,6 @@
 // Writing a preset: the canonical text of format version 1 (docs/presets.md). The
 // OpenGL fields (emission, a light's ambient, spot lights, attenuation_limit, two_sided)
+// and color_space
 // are written only where they differ from their defaults, so that a preset that does
 // not use them keeps the text it had before they existed.
 #include "core/formats/preset_io_json.h"
@@ -128,6 +129,7 @@ Json preset_document(const Preset& preset) {
         Json& render = root["scene"]["render"];
         if (r.attenuation_limit != defaults.attenuation_limit) render["attenuation_limit"] = r.attenuation_limit;
         if (r.two_sided != defaults.two_sided) render["two_sided"] = r.two_sided;
+        if (r.color_space != defaults.color_space) render["color_space"] = std::string(enum_name(r.color_space));
     }
     for (const auto& [pointer, value] : preset.unknown_fields) {
         const Json::json_pointer where(pointer);

@@ -34,6 +34,11 @@ struct EnumNames<Overflow> {
         {{Overflow::clamp, "clamp"}, {Overflow::normalize, "normalize"}}};
 };
 template <>
+struct EnumNames<ColorSpace> {
+    static constexpr std::array<std::pair<ColorSpace, std::string_view>, 2> table{
+        {{ColorSpace::classic, "classic"}, {ColorSpace::linear, "linear"}}};
+};
+template <>
 struct EnumNames<LightType> {
     static constexpr std::array<std::pair<LightType, std::string_view>, 3> table{
         {{LightType::point, "point"}, {LightType::directional, "directional"}, {LightType::spot, "spot"}}};

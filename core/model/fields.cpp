@@ -199,6 +199,12 @@ const std::array kFields{
           .help = "Two-sided lighting (GL_LIGHT_MODEL_TWO_SIDE): back faces are drawn and lit with the normal "
                   "flipped; off, they are culled.",
           .default_value = [] { return one(model_defaults().scene.render.two_sided ? 1 : 0); }},
+    Field{.path = "scene.render.color_space", .type = FieldType::enumeration, .choices = enum_choices<ColorSpace>,
+          .aliases = {"color_space"},
+          .help = "What I is. classic: display values, written straight out as fixed-function OpenGL did; "
+                  "linear: linear light, sRGB-encoded for 8-bit and 16-bit images and the preview after the "
+                  "overflow step (EXR and HDR keep it linear).",
+          .default_value = [] { return named(enum_name(model_defaults().scene.render.color_space)); }},
 };
 
 // Integral bounds without a fraction ("1000000", not "1e+06").

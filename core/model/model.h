@@ -87,6 +87,10 @@ enum class Shading { flat, gouraud, phong };
 enum class SpecularModel { phong, blinn_phong };
 enum class Viewer { local, infinite };
 enum class Overflow { clamp, normalize };
+// What the equation's values are (docs/model.md, "What the numbers are"): classic, display
+// values written straight out as fixed-function OpenGL did; linear, linear light that 8-bit
+// and 16-bit outputs sRGB-encode after the overflow step.
+enum class ColorSpace { classic, linear };
 
 struct RenderSettings {
     int width = 512;
@@ -99,6 +103,7 @@ struct RenderSettings {
     bool perspective_correct = true;
     bool attenuation_limit = true;  // f_att capped at 1 (docs/model.md); false: OpenGL's uncapped 1 / (...)
     bool two_sided = false;         // GL_LIGHT_MODEL_TWO_SIDE: back faces lit with the normal flipped
+    ColorSpace color_space = ColorSpace::classic;  // classic: display values; linear: sRGB-encoded for display
 
     bool operator==(const RenderSettings&) const = default;
 };

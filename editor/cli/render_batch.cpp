@@ -5,6 +5,8 @@
 #include "core/formats/image_io.h"
 #include "core/formats/mesh_source.h"
 #include "core/model/orbit.h"
+#include "core/model/enum_names.h"
+#include "core/render/display.h"
 #include "core/render/renderer.h"
 #include "core/render/thread_pool.h"
 
@@ -36,19 +38,31 @@ struct RenderedVariant {
     Image radiance;
 };
 
+// The colour space every variant is in, or none when they differ (--compare of color_space).
+std::optional<ColorSpace> shared_color_space(const std::vector<RenderedVariant>& variants) {
+    const ColorSpace first = variants.front().preset.scene->render.color_space;
+    for (const RenderedVariant& v : variants)
+        if (v.preset.scene->render.color_space != first) return std::nullopt;
+    return first;
+}
+
 // The image a job writes: one render, or its --compare variants side by side. With
 // `consume`, the variants' images are moved and treated in place, not copied (a 2048^2
-// image is 48 MB); they are then gone.
-Image output_image(std::vector<RenderedVariant>& variants, const PlannedPreset& planned, bool floating, bool consume) {
+// image is 48 MB); they are then gone. With `encode`, an integer image's linear variants
+// are sRGB-encoded here, so that the whole image is display values (classic).
+Image output_image(std::vector<RenderedVariant>& variants, const PlannedPreset& planned, bool floating, bool consume,
+                   bool encode) {
     std::vector<Image> images;
     for (RenderedVariant& v : variants) {
         const Overflow overflow = v.preset.scene->render.overflow;
         if (!consume) {
             images.push_back(floating ? v.radiance : apply_overflow(v.radiance, overflow));
-            continue;
+        } else {
+            images.push_back(std::move(v.radiance));
+            if (!floating) apply_overflow_in_place(images.back(), overflow);
         }
-        images.push_back(std::move(v.radiance));
-        if (!floating) apply_overflow_in_place(images.back(), overflow);
+        if (encode && !floating && v.preset.scene->render.color_space == ColorSpace::linear)
+            encode_srgb_in_place(images.back());
     }
     if (images.size() == 1) return std::move(images.front());
     std::vector<LabelledImage> cells;
@@ -126,18 +140,30 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
 
         std::optional<bool> written_kind;
         Image written;
+        bool written_encoded = true;  // an integer image already display values
         if (!job.output.empty()) {
             const std::filesystem::path name = job.output == "-" ? std::filesystem::path("image." + settings.stdout_format) : job.output;
             const bool floating = is_float_format(name);
             // A contact sheet of the other kind of values needs the radiance again.
             const bool needed_again = settings.keep_for_sheet && settings.sheet_is_float != floating;
-            written = output_image(variants, planned, floating, !needed_again);
+            // One colour space: write_image encodes (exactly) and tags. Several: integer
+            // images are encoded variant by variant here, float ones keep the values and
+            // the tag of the preset remembered.
+            const std::optional<ColorSpace> shared = shared_color_space(variants);
+            written = output_image(variants, planned, floating, !needed_again, !shared);
             written_kind = floating;
             result.width = written.width;
             result.height = written.height;
             ImageWriteOptions options;
             options.bits = settings.bits;
             options.preset_json = format_preset(remembered);
+            const ColorSpace remembered_space = remembered.scene.value_or(Scene{}).render.color_space;
+            options.color_space = shared ? *shared : floating ? remembered_space : ColorSpace::classic;
+            written_encoded = !floating && options.color_space == ColorSpace::classic;
+            if (!shared && floating)
+                result.warnings.push_back(name.string() + ": the variants differ in scene.render.color_space; the file keeps "
+                                          "each variant's values, the preset it keeps is " +
+                                          std::string(enum_name(remembered_space)));
             if (settings.bits == 16 && !floating && !supports_16_bits(name))
                 result.warnings.push_back(name.extension().string() + " stores 8 bits per channel; --bits 16 ignored");
             if (job.output == "-") {
@@ -148,8 +174,15 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
             }
         }
         if (settings.keep_for_sheet) {
-            if (written_kind == settings.sheet_is_float) result.sheet_cell = std::move(written);
-            else result.sheet_cell = output_image(variants, planned, settings.sheet_is_float, true);
+            // A contact sheet's cells come from different presets: integer cells are display values.
+            if (written_kind == settings.sheet_is_float) {
+                result.sheet_cell = std::move(written);
+                if (!settings.sheet_is_float && !written_encoded) encode_srgb_in_place(result.sheet_cell);
+            } else {
+                result.sheet_cell = output_image(variants, planned, settings.sheet_is_float, true, true);
+            }
+            const std::optional<ColorSpace> shared = shared_color_space(variants);
+            result.sheet_color_space = shared.value_or(ColorSpace::classic);
             if (job.output.empty()) {
                 result.width = result.sheet_cell.width;
                 result.height = result.sheet_cell.height;

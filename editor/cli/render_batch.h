@@ -35,6 +35,7 @@ struct JobResult {
     int width = 0, height = 0;         // of the written image
     std::vector<std::string> warnings;
     Image sheet_cell;                  // when BatchSettings::keep_for_sheet
+    ColorSpace sheet_color_space = ColorSpace::classic;  // a float cell's values
     std::vector<char> stdout_bytes;    // the encoded image of a "-" output
 };
 

@@ -50,10 +50,17 @@ JobResult write_contact_sheet(const RenderPlan& plan, const std::vector<JobResul
         const Image image = compose_grid(cells, style);
         sheet.width = image.width;
         sheet.height = image.height;
+        // Integer cells are display values already; float cells are tagged linear only when every one is.
+        ImageWriteOptions options;
+        const bool all_linear = std::all_of(results.begin(), results.end(), [](const JobResult& j) {
+            return !j.ok || j.sheet_color_space == ColorSpace::linear;
+        });
+        const std::filesystem::path format_name = name == "-" ? std::filesystem::path("sheet." + r.format) : plan.contact_sheet;
+        if (is_float_format(format_name) && all_linear) options.color_space = ColorSpace::linear;
         if (name == "-") {
-            if (!write_stdout(encode_image("sheet." + r.format, image))) throw ImageIoError("standard output: write failed");
+            if (!write_stdout(encode_image("sheet." + r.format, image, options))) throw ImageIoError("standard output: write failed");
         } else {
-            write_image(plan.contact_sheet, image);
+            write_image(plan.contact_sheet, image, options);
         }
         sheet.ok = true;
     } catch (const std::filesystem::filesystem_error& e) {

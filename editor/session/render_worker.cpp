@@ -160,7 +160,8 @@ RenderResult RenderWorker::render(Renderer& renderer, const RenderRequest& reque
             sized.render.height = height;
             const Image& radiance = renderer.render(model.material, sized, *mesh_);
             const int x0 = side == 0 ? 0 : split_x, x1 = side == 0 ? split_x : width;
-            result.display_scale[side] = write_display_bytes(radiance, sized.render.overflow, x0, x1, result.rgb);
+            result.display_scale[side] = write_display_bytes(radiance, sized.render.overflow, x0, x1, result.rgb,
+                                                             sized.render.color_space);
         }
         result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     } catch (const std::exception& e) {

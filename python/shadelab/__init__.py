@@ -52,7 +52,8 @@ def write_image(path, image, preset=None, *, bits=8):
 
     image: the float32 radiance of render(), or the uint8 display pixels of display().
         Radiance goes as it is to a float format (.exr, .hdr); for any other format
-        the preset's overflow rule (clamp without a preset) is applied first, so
+        the preset's overflow rule (clamp without a preset) is applied first, and in
+        the preset's linear colour space the sRGB encoding, so
         write_image("a.png", render(p), p) writes the PNG `shadelab render` writes.
     preset: stored in the file's metadata (PNG and OpenEXR keep it), so that
         import_file() and `shadelab import` give it back.

@@ -48,6 +48,9 @@ void write_file(const std::filesystem::path& path, const py::object& array, cons
     ImageWriteOptions options;
     options.bits = bits;
     if (preset) options.preset_json = format_preset((*preset)->preset);
+    // Display bytes are written as they are; radiance in the preset's colour space.
+    const bool bytes = py::isinstance<py::array_t<std::uint8_t>>(array);
+    if (preset && !bytes) options.color_space = (*preset)->preset.scene.value_or(Scene{}).render.color_space;
     py::gil_scoped_release release;
     write_image(path, image, options);
 }

@@ -17,6 +17,8 @@ CASES = [
     ("materials/jade.json", 33, 21, ["shading=flat", "overflow=normalize", "scene.lights[0].intensity=3"]),
     ("artifacts/gouraud-missed-highlight.json", 48, 32, []),
     ("rigs/three-point.json", 32, 32, ["viewer=infinite"]),
+    ("materials/gold.json", 40, 30, ["color_space=linear", "scene.lights[0].intensity=2"]),
+    ("materials/jade.json", 24, 24, ["color_space=linear", "overflow=normalize"]),
 ]
 
 
@@ -58,6 +60,29 @@ def test_display_is_round_255_i_without_gamma():
     assert shadelab.display(radiance).tolist() == [[[0, 128, 255], [255, 0, 64]]]
     # normalise: divided by the largest channel value, 2
     assert shadelab.display(radiance, overflow="normalize").tolist() == [[[0, 64, 128], [255, 0, 32]]]
+
+
+def srgb_byte(x):
+    """IEC 61966-2-1, written out here: round(255 sRGB(clamp(x)))."""
+    x = min(max(float(x), 0.0), 1.0)
+    e = 12.92 * x if x <= 0.0031308 else 1.055 * x ** (1 / 2.4) - 0.055
+    return int(np.floor(255 * e + 0.5))
+
+
+def test_display_in_the_linear_color_space_encodes_after_the_overflow_step():
+    radiance = np.array([[[0.0, 0.5, 1.0], [2.0, -1.0, 0.25]]], dtype=np.float32)
+    assert shadelab.display(radiance, color_space="linear").tolist() == [[[0, 188, 255], [255, 0, srgb_byte(0.25)]]]
+    assert shadelab.display(radiance, overflow="normalize", color_space="linear").tolist() == [
+        [[0, srgb_byte(0.25), srgb_byte(0.5)], [255, 0, srgb_byte(0.125)]]]
+    # The preset says it, given as overflow or as color_space; classic stays the default.
+    p = shadelab.load("gold")
+    assert shadelab.display(radiance, overflow=p).tolist() == [[[0, 128, 255], [255, 0, 64]]]
+    p.set("color_space", "linear")
+    assert shadelab.display(radiance, overflow=p).tolist()[0][0] == [0, 188, 255]
+    assert shadelab.display(radiance, color_space=p).tolist()[0][0] == [0, 188, 255]
+    assert shadelab.display(radiance, overflow=p, color_space="classic").tolist()[0][0] == [0, 128, 255]
+    with pytest.raises(ValueError, match="classic, linear"):
+        shadelab.display(radiance, color_space="srgb")
 
 
 def test_radiance_is_linear_and_unclamped():
