@@ -23,6 +23,7 @@ namespace {
 constexpr const char* kPresetAttribute = "shadelab:preset";
 constexpr const char* kSoftware = "Shadelab";
 constexpr const char* kDisplayTag = "sRGB";                  // integer samples: sRGB-encoded display values
+constexpr const char* kInteropAttribute = "colorInteropID";  // OpenEXR's colour space of RGB (OpenEXR 3.4)
 
 bool is_png(const std::filesystem::path& path) { return lower_extension(path) == ".png"; }
 
@@ -142,8 +143,9 @@ void write_image(const std::filesystem::path& path, const Image& image, const Im
         } else {
             Message message;
             const int type = bits == 32 ? SHADELAB_OIIO_FLOAT : bits == 16 ? SHADELAB_OIIO_UINT16 : SHADELAB_OIIO_UINT8;
-            // Integer samples are display values (OpenImageIO's "sRGB"); float ones keep no tag.
-            const std::string tag = kDisplayTag;
+            // Integer samples are display values (OpenImageIO's "sRGB"); float samples are
+            // the image's own values, named by their OpenEXR colorInteropID.
+            const std::string tag = bits == 32 ? std::string(exr_color_interop_id(options.color_space)) : kDisplayTag;
             if (!oiio->write(name.c_str(), file.temp_path().c_str(), image.width, image.height, type, data,
                              options.preset_json.c_str(), tag.c_str(), message.text, sizeof message.text))
                 throw ImageIoError(message.text);
@@ -303,6 +305,39 @@ namespace {
 void store_text(void* context, const char* text, std::size_t size) { static_cast<std::string*>(context)->assign(text, size); }
 
 }  // namespace
+
+std::string_view exr_color_interop_id(ColorSpace space) {
+    // The Color Interop Forum's IDs: Rec.709 primaries, D65, linear or sRGB-encoded.
+    return space == ColorSpace::linear ? "lin_rec709_scene" : "srgb_rec709_scene";
+}
+
+std::string color_tag_for(const std::filesystem::path& path, ColorSpace space) {
+    if (is_float_format(path)) return std::string(exr_color_interop_id(space));
+    return kDisplayTag;
+}
+
+ColorTag read_color_tag(const std::filesystem::path& path) {
+    const std::string name = path.string();
+    ColorTag tag;
+    if (is_png(path)) {
+        try {
+            const PngColorChunks chunks = read_png_color_chunks(path);
+            if (chunks.srgb) tag.name = kDisplayTag;
+            else if (chunks.gamma) tag.name = "gAMA " + chunks.gamma_text;
+        } catch (const PngError& e) {
+            throw ImageIoError(name + ": cannot read image: " + e.what());
+        }
+        return tag;
+    }
+    const ShadelabOiioApi& oiio = oiio_for(path, "read");
+    int found = 0;
+    Message message;
+    if (!oiio.read_attribute(name.c_str(), path.extension().c_str(), kInteropAttribute, &found, store_text, &tag.name,
+                             message.text, sizeof message.text))
+        throw ImageIoError(message.text);
+    if (!found) tag.name.clear();
+    return tag;
+}
 
 std::optional<std::string> read_preset_metadata(const std::filesystem::path& path) {
     const std::string name = path.string();

@@ -29,13 +29,28 @@ struct ImageWriteOptions {
     int bits = 8;                // 8 or 16 for integer formats that support both (PNG, TIFF)
     std::string preset_json;     // stored in the file's metadata when not empty
     // What the image's values are (docs/model.md, "What the numbers are"). classic:
-    // display values, written to integer formats as round(max I); linear: linear
-    // light, written to integer formats as round(max encode_srgb(I)). Either way
-    // integer files are tagged sRGB, so that viewers show them as they are; float
-    // formats keep the values.
+    // display values, written to integer formats as round(max I) and tagged sRGB,
+    // so that viewers show them as they are; float formats keep them, tagged as
+    // sRGB-encoded. linear: linear light, written to integer formats as
+    // round(max encode_srgb(I)) and tagged sRGB; float formats keep them, tagged linear.
     ColorSpace color_space = ColorSpace::classic;
 };
 
+// The colour tag a file carries, as read back: PNG's sRGB or gAMA chunk ("sRGB",
+// "gAMA 1.0"), OpenEXR's colorInteropID ("lin_rec709_scene", "srgb_rec709_scene");
+// empty when the file has none.
+struct ColorTag {
+    std::string name;
+};
+
+// The OpenEXR colorInteropID of each colour space's float values.
+std::string_view exr_color_interop_id(ColorSpace space);
+
+// The tag write_image gives a file named `path` whose image is in `space`: "sRGB" for
+// PNG (its samples are sRGB-encoded display values either way), the colorInteropID for OpenEXR.
+std::string color_tag_for(const std::filesystem::path& path, ColorSpace space);
+
+ColorTag read_color_tag(const std::filesystem::path& path);
 
 // Writes atomically: a temporary file beside `path`, then a rename, so an
 // existing file is replaced whole or left as it was. A device or a pipe

@@ -8,6 +8,7 @@
 #include <png.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -195,6 +196,27 @@ PngPixels read_png(const std::filesystem::path& path) {
         for (std::size_t i = 0; i < count; ++i) pixels.samples[i] = float(bytes[i]) * scale;
     }
     return pixels;
+}
+
+PngColorChunks read_png_color_chunks(const std::filesystem::path& path) {
+    File file(path, "rb");
+    Failure failure;
+    ReadHandles handles;
+    open_png(file, handles, failure);
+    Header header;
+    if (!read_info(handles.png, handles.info, file.get(), false, header))
+        throw PngError("not a valid PNG file: " + reason(failure, "unreadable header"));
+    PngColorChunks chunks;
+    chunks.srgb = png_get_valid(handles.png, handles.info, PNG_INFO_sRGB) != 0;
+    double file_gamma = 0;
+    if (png_get_gAMA(handles.png, handles.info, &file_gamma) && file_gamma > 0) {
+        // gAMA stores the encoding exponent (1/2.2 = 0.45455); say the display gamma, rounded as viewers do.
+        chunks.gamma = std::round(100.0 / file_gamma) / 100.0;
+        char text[32];
+        std::snprintf(text, sizeof text, "%.1f", *chunks.gamma);
+        chunks.gamma_text = text;
+    }
+    return chunks;
 }
 
 std::optional<std::string> read_png_text(const std::filesystem::path& path, const std::string& key) {

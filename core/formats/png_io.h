@@ -45,6 +45,16 @@ struct PngPixels {
 // Throws PngError.
 PngPixels read_png(const std::filesystem::path& path);
 
+// The colour chunks before the pixels: sRGB, and gAMA (as 1 / the stored gamma, and
+// as text: "1.0", "2.2").
+struct PngColorChunks {
+    bool srgb = false;
+    std::optional<double> gamma;
+    std::string gamma_text;
+};
+// Throws PngError.
+PngColorChunks read_png_color_chunks(const std::filesystem::path& path);
+
 // The text stored under `key` in a tEXt, zTXt or iTXt chunk before the pixels,
 // if there is one. Throws PngError for a file that is not a readable PNG.
 std::optional<std::string> read_png_text(const std::filesystem::path& path, const std::string& key);

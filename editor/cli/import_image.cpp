@@ -7,12 +7,39 @@
 #include "core/formats/bounded_read.h"
 #include "core/formats/image_io.h"
 #include "core/formats/preset_io.h"
+#include "core/model/enum_names.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 namespace shadelab::cli {
+
+namespace {
+
+// Says the file's colour tag, and warns when it disagrees with the colour space of
+// the preset it carries (docs/model.md, "What the numbers are").
+void report_color_tag(const ImportRequest& options, const Preset& preset) {
+    const ColorSpace space = preset.scene.value_or(Scene{}).render.color_space;
+    ColorTag tag;
+    try {
+        tag = read_color_tag(options.input);
+    } catch (const ImageIoError& e) {
+        status(options.verbosity, "import", std::string("warning: ") + e.what());
+        return;
+    }
+    const std::string expected = color_tag_for(options.input, space);
+    const std::string shown = tag.name.empty() ? "none" : tag.name;
+    status(options.verbosity, "import", options.input + ": colour tag " + shown + "; the preset's color_space is " +
+                                            std::string(enum_name(space)));
+    if (tag.name != expected)
+        status(options.verbosity, "import",
+               "warning: " + options.input + ": the colour tag (" + shown + ") disagrees with the preset's " +
+                   "scene.render.color_space \"" + std::string(enum_name(space)) + "\", which Shadelab tags " + expected +
+                   " (docs/model.md, \"What the numbers are\")");
+}
+
+}  // namespace
 
 int import_image(const ImportRequest& options) {
     std::optional<std::string> text;
@@ -40,6 +67,7 @@ int import_image(const ImportRequest& options) {
         return kExitBadInput;
     }
     for (const std::string& w : warnings) status(options.verbosity, "import", "warning: " + w);
+    report_color_tag(options, preset);
     const std::string canonical = format_preset(preset);
     if (options.output_dir.empty() || options.output_dir == "-") {
         std::fwrite(canonical.data(), 1, canonical.size(), stdout);

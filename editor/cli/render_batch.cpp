@@ -161,9 +161,8 @@ JobResult run_job(const RenderPlan& plan, const RenderJob& job, const BatchSetti
             options.color_space = shared ? *shared : floating ? remembered_space : ColorSpace::classic;
             written_encoded = !floating && options.color_space == ColorSpace::classic;
             if (!shared && floating)
-                result.warnings.push_back(name.string() + ": the variants differ in scene.render.color_space; the file keeps "
-                                          "each variant's values, the preset it keeps is " +
-                                          std::string(enum_name(remembered_space)));
+                result.warnings.push_back(name.string() + ": the variants differ in scene.render.color_space; the file is tagged " +
+                                          std::string(enum_name(remembered_space)) + ", as the preset it keeps");
             if (settings.bits == 16 && !floating && !supports_16_bits(name))
                 result.warnings.push_back(name.extension().string() + " stores 8 bits per channel; --bits 16 ignored");
             if (job.output == "-") {

@@ -1,10 +1,11 @@
-// shadelab render with scene.render.color_space (docs/model.md, "What the numbers
-// are"): a linear render's PNG bytes are the sRGB encoding of its EXR's values,
-// computed here from the transfer function.
+// shadelab render and import with scene.render.color_space (docs/model.md,
+// "What the numbers are"): a linear render's PNG bytes are the sRGB encoding of
+// its EXR's values, computed here from the transfer function; the tags read back.
 #include "cli/run.h"
 
 #include "core/formats/image_io.h"
 #include "core/formats/png_io.h"
+#include "core/formats/preset_io.h"
 
 #include <gtest/gtest.h>
 
@@ -73,6 +74,52 @@ TEST(ColorSpaceCli, SixteenBitsAndTheFieldsName) {
     EXPECT_EQ(bad.exit_code, 2);
     EXPECT_NE(bad.err.find("color_space"), std::string::npos) << bad.err;
     EXPECT_NE(bad.err.find("\"classic\", \"linear\""), std::string::npos) << bad.err;
+}
+
+TEST(ColorSpaceCli, ImportReportsTheTagAndWarnsWhenItDisagrees) {
+    TempDir dir;
+    const std::string file = dir.write("p.json", kPreset);
+    for (const char* mode : {"classic", "linear"}) {
+        for (const char* ext : {"png", "exr"}) {
+            const std::string image = dir.path(std::string(mode) + "." + ext);
+            ASSERT_EQ(run_shadelab({"render", file, "--set", std::string("color_space=") + mode, "-o", image}).exit_code, 0);
+            const CommandResult r = run_shadelab({"import", image});
+            ASSERT_EQ(r.exit_code, 0) << r.err;
+            const std::string tag = std::string(ext) == "png" ? "sRGB"
+                                    : std::string(mode) == "linear" ? "lin_rec709_scene"
+                                                                   : "srgb_rec709_scene";
+            EXPECT_NE(r.err.find("colour tag " + tag + "; the preset's color_space is " + mode), std::string::npos) << r.err;
+            EXPECT_EQ(r.err.find("disagrees"), std::string::npos) << r.err;
+        }
+    }
+    // Files whose tag says something else than their preset: an EXR tagged linear
+    // that carries a classic preset, and a PNG another program tagged gAMA 1.0.
+    const Preset classic = parse_preset(kPreset, "p.json");
+    ImageWriteOptions options;
+    options.preset_json = format_preset(classic);
+    options.color_space = ColorSpace::linear;
+    write_image(dir.path("mislabelled.exr"), Image(2, 2, glm::vec3(0.5f)), options);
+    CommandResult r = run_shadelab({"import", dir.path("mislabelled.exr")});
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.err.find("warning: " + dir.path("mislabelled.exr") +
+                         ": the colour tag (lin_rec709_scene) disagrees with the preset's scene.render.color_space "
+                         "\"classic\", which Shadelab tags srgb_rec709_scene"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(r.out, format_preset(classic));  // the preset still imports
+
+    PngWriteSpec spec;
+    spec.width = spec.height = 1;
+    spec.color_space = "Linear";
+    spec.texts.push_back({"shadelab:preset", options.preset_json, true});
+    const std::uint8_t samples[3] = {10, 20, 30};
+    write_png(dir.path("gamma1.png"), spec, samples);
+    r = run_shadelab({"import", dir.path("gamma1.png")});
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_NE(r.err.find("the colour tag (gAMA 1.0) disagrees"), std::string::npos) << r.err;
+    // -q silences it, as every warning.
+    r = run_shadelab({"import", "-q", dir.path("gamma1.png")});
+    EXPECT_EQ(r.err, "");
 }
 
 }  // namespace

@@ -1,8 +1,10 @@
 // render.color_space (docs/model.md, "What the numbers are"): the sRGB transfer
 // function against values computed by hand and against a second, plain
-// implementation; the field in presets.
+// implementation; the field in presets; the colour tags of PNG and OpenEXR files,
+// read from the files' own bytes.
 #include "core/formats/image_io.h"
 #include "core/formats/preset_io.h"
+#include "core/formats/png_io.h"
 #include "core/model/enum_names.h"
 #include "core/model/fields.h"
 #include "core/render/display.h"
@@ -114,6 +116,46 @@ TEST(ColorSpaceField, ClassicByDefaultAndWrittenOnlyWhenLinear) {
     } catch (const PresetError& e) {
         EXPECT_STREQ(e.what(), "bad.json: scene.render.color_space: expected one of \"classic\", \"linear\", got \"srgb\"");
     }
+}
+
+// The colour chunks and attributes, found in the files' bytes rather than through our reader.
+TEST(ColorTags, PngIsSrgbInBothModesExrSaysWhatItsNumbersAre) {
+    test::TempFolder dir;
+    Image image(2, 2, glm::vec3(0.5f, 0.25f, 2.0f));
+    for (ColorSpace space : {ColorSpace::classic, ColorSpace::linear}) {
+        const std::string mode(enum_name(space));
+        ImageWriteOptions options;
+        options.color_space = space;
+        write_image(dir / (mode + ".png"), image, options);
+        const std::string png = test::slurp(dir / (mode + ".png"));
+        EXPECT_NE(png.find(std::string("\0\0\0\1sRGB\3", 9)), std::string::npos) << mode;  // length 1, absolute colorimetric
+        EXPECT_EQ(read_color_tag(dir / (mode + ".png")).name, "sRGB") << mode;
+        const Image bytes = read_image(dir / (mode + ".png"));
+        EXPECT_FLOAT_EQ(bytes.pixels[0].r, (space == ColorSpace::linear ? 188 : 128) / 255.0f) << mode;
+
+        write_image(dir / (mode + ".exr"), image, options);
+        const std::string exr = test::slurp(dir / (mode + ".exr"));
+        const std::string id = space == ColorSpace::linear ? "lin_rec709_scene" : "srgb_rec709_scene";
+        EXPECT_NE(exr.find(std::string("colorInteropID\0string\0", 22)), std::string::npos) << mode;
+        EXPECT_NE(exr.find(id), std::string::npos) << mode;
+        EXPECT_NE(exr.find(std::string("chromaticities\0chromaticities\0", 30)), std::string::npos) << mode;
+        EXPECT_EQ(read_color_tag(dir / (mode + ".exr")).name, id) << mode;
+        EXPECT_EQ(color_tag_for(dir / (mode + ".exr"), space), id);
+        EXPECT_EQ(color_tag_for(dir / (mode + ".png"), space), "sRGB");
+        // The EXR holds the values as they were, in both modes.
+        const Image back = read_image(dir / (mode + ".exr"));
+        EXPECT_EQ(back.pixels[3], image.pixels[3]) << mode;
+    }
+    // A PNG tagged linear by another program (gAMA 1.0, no sRGB chunk), and one with no tag.
+    const std::uint8_t samples[3] = {1, 2, 3};
+    PngWriteSpec spec;
+    spec.width = spec.height = 1;
+    spec.color_space = "Linear";
+    write_png(dir / "linear-tag.png", spec, samples);
+    EXPECT_EQ(read_color_tag(dir / "linear-tag.png").name, "gAMA 1.0");
+    spec.color_space.clear();
+    write_png(dir / "untagged.png", spec, samples);
+    EXPECT_EQ(read_color_tag(dir / "untagged.png").name, "");
 }
 
 }  // namespace

@@ -29,7 +29,9 @@ typedef struct ShadelabOiioApi {
     int (*can_write)(const char* name);
     /* Writes RGB pixels of `type` to temp_path in the format `name`'s extension
      * names; `name` is the file the user asked for, for messages. preset_json and
-     * color_space may be empty (color_space is ignored for float types). */
+     * color_space may be empty. color_space is OpenImageIO's oiio:ColorSpace for
+     * integer types ("sRGB") and OpenEXR's colorInteropID for float types
+     * ("lin_rec709_scene"), written with the Rec.709 chromaticities. */
     int (*write)(const char* name, const char* temp_path, int width, int height, int type, const void* pixels,
                  const char* preset_json, const char* color_space, char* error, size_t error_size);
     /* Reads any format as floats in the file's own scale, in the file's channels. */

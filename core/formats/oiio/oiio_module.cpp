@@ -49,7 +49,20 @@ int write(const char* name, const char* temp_path, int width, int height, int ty
     OIIO::ImageSpec spec(width, height, 3, format);
     if (preset_json && *preset_json) spec.attribute("shadelab:preset", preset_json);
     spec.attribute("Software", kSoftware);
-    if (type != SHADELAB_OIIO_FLOAT && color_space) spec.attribute("oiio:ColorSpace", color_space);
+    if (color_space && *color_space) {
+        if (type == SHADELAB_OIIO_FLOAT) {
+            // OpenImageIO 2.4's OpenEXR writer drops every "oiio:" attribute and its reader
+            // calls every file "Linear", so a float file says what its values are with
+            // OpenEXR's own attributes: the colorInteropID (OpenEXR 3.4; readers before it
+            // keep it as a string) and the Rec.709 primaries with D65 white, which are
+            // the primaries of both colour spaces (docs/model.md, "What the numbers are").
+            spec.attribute("colorInteropID", color_space);
+            static const float rec709[8] = {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f};
+            spec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), rec709);
+        } else {
+            spec.attribute("oiio:ColorSpace", color_space);
+        }
+    }
     if (!out->open(temp_path, spec))
         return fail(std::string(name) + ": cannot write: " + nonempty(out->geterror(), "open failed"), error, error_size);
     const bool written = out->write_image(format, pixels);
