@@ -24,7 +24,9 @@ Editor::Editor(const AppOptions& options)
     // A test or documentation run must not offer a restore dialog or open the last preset.
     const bool scripted = !options_.screenshot.empty();
     if (!scripted) {
-        autosave_.crashed_work = autosave_.autosave.crashed_work();
+        std::string autosave_problem;
+        autosave_.crashed_work = autosave_.autosave.crashed_work(&autosave_problem);
+        if (!autosave_problem.empty()) log.error(autosave_problem + "; nothing to restore");
         try {
             autosave_.autosave.begin_session();
             autosave_.enabled = true;

@@ -19,6 +19,7 @@ inline constexpr std::uintmax_t kMaxPresetBytes = 16 * kMiB;  // preset files an
 inline constexpr std::uintmax_t kMaxMtlBytes = 16 * kMiB;     // Wavefront MTL
 inline constexpr std::uintmax_t kMaxGltfBytes = 256 * kMiB;   // .gltf, .glb and each external buffer
 inline constexpr std::uintmax_t kMaxImageBytes = 256 * kMiB;  // images read back by import
+inline constexpr std::uintmax_t kMaxSettingsBytes = 1 * kMiB;  // the editor's settings.ini and session.lock
 
 // A file that cannot be read whole. what() is "<source>: <reason>".
 class BoundedReadError : public std::runtime_error {
@@ -40,6 +41,8 @@ inline constexpr ReadBound kPresetRead{"preset file", kMaxPresetBytes};
 inline constexpr ReadBound kMtlRead{"MTL file", kMaxMtlBytes};
 inline constexpr ReadBound kGltfRead{"glTF file", kMaxGltfBytes};
 inline constexpr ReadBound kImageRead{"image", kMaxImageBytes};
+inline constexpr ReadBound kSettingsRead{"settings file", kMaxSettingsBytes};
+// The editor's autosave.json is a preset: kPresetRead.
 
 // The bytes of the regular file `path`, at most bound.max_bytes of them.
 // Throws BoundedReadError for a missing, unreadable or too large file, a

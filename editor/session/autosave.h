@@ -15,8 +15,10 @@ public:
     explicit Autosave(std::filesystem::path directory);
 
     // The work a crashed session left behind, as preset text, if any. Call
-    // before begin_session().
-    std::optional<std::string> crashed_work() const;
+    // before begin_session(). The files are read with a bound (the lock as a
+    // settings file, the work as a preset file); one refused (too large, a
+    // device, a FIFO) is no work, with the reason in `problem`.
+    std::optional<std::string> crashed_work(std::string* problem = nullptr) const;
     // Marks this process as the running session.
     void begin_session();
     // Stores the current work (atomically). Throws std::runtime_error.

@@ -1,10 +1,10 @@
 #include "editor/session/settings.h"
 
 #include "core/formats/atomic_file.h"
+#include "core/formats/bounded_read.h"
 #include "core/library/preset_library.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,8 +41,18 @@ std::filesystem::path config_directory() {
 
 Settings load_settings(const std::filesystem::path& file, std::vector<std::string>* problems) {
     Settings settings;
-    std::ifstream in(file);
-    if (!in) return settings;
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(file, ec))) return settings;
+    // Bounded, and never a device or a FIFO (docs/reliability.md): a bad settings
+    // file leaves the defaults and says why, and never holds the editor up.
+    std::string text;
+    try {
+        text = read_bounded(file, kSettingsRead);
+    } catch (const BoundedReadError& e) {
+        if (problems) problems->push_back(std::string(e.what()) + "; the editor starts with the default settings");
+        return settings;
+    }
+    std::istringstream in(text);
     std::string line;
     int number = 0;
     const auto problem = [&](const std::string& what) {
@@ -77,6 +87,12 @@ Settings load_settings(const std::filesystem::path& file, std::vector<std::strin
 }
 
 void save_settings(const std::filesystem::path& file, const Settings& s) {
+    // A device or a FIFO where the settings belong (read as the defaults, above) is
+    // left alone: written in place, a FIFO would hold the editor's exit until a reader came.
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(file, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        throw AtomicFileError(file, "is not a regular file: the settings are not saved");
     std::ostringstream out;
     out << "# Shadelab editor settings (written on exit)\n"
         << "window_width = " << s.window_width << "\n"
