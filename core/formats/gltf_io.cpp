@@ -11,6 +11,7 @@
 
 #include "core/formats/bounded_read.h"
 #include "core/formats/gltf_tinygltf.h"
+#include "core/formats/gltf_offsets.h"
 #include "core/formats/json_depth.h"
 
 #include <cstdint>
@@ -173,11 +174,14 @@ tinygltf::Model load_model(std::string_view bytes, const std::string& source, co
     std::string err, warn;
     bool ok;
     if (looks_like_glb(bytes)) {
-        check_json_depth(split_glb(bytes, source).json, source);
+        const std::string_view json = split_glb(bytes, source).json;
+        check_json_depth(json, source);
+        check_gltf_offsets(json, source);
         ok = loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
                                          static_cast<unsigned int>(bytes.size()), base_dir.string());
     } else {
         check_json_depth(bytes, source);
+        check_gltf_offsets(bytes, source);
         ok = loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
                                         base_dir.string());
     }

@@ -192,6 +192,25 @@ TEST(GltfCommands, UnwritableOutputExitsOneAndLeavesNothing) {
     EXPECT_FALSE(fs::exists(dir.path("no-such-folder")));
 }
 
+// An offset tinygltf would read as absent (tests/fuzz/regressions/gltf): exit 2, the file and the field named.
+TEST(GltfCommands, AnOffsetThatIsNoUnsignedIntegerExitsTwoNamingTheField) {
+    TempDir dir;
+    const std::string gltf = std::string(SHADELAB_SOURCE_DIR) + "/tests/fuzz/regressions/gltf/offsets-that-are-no-unsigned-integer.gltf";
+    fs::copy_file(gltf, dir.path("bad.gltf"));
+    const std::string preset = dir.write("p.json", R"({"shadelab": 1, "scene": {"mesh": {"shape": "file", "path": "bad.gltf"},
+        "render": {"width": 16, "height": 16}}})");
+    const CommandResult r = run_shadelab({"render", preset, "-o", dir.path("p.png")});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find((fs::path(dir.path("")) / "bad.gltf").string() +
+                         ": bufferViews[0].byteOffset: expected an unsigned integer, got -1"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(dir.path("p.png")));
+    const CommandResult e = run_shadelab({"export", kGold, "-o", dir.path("m.glb"), "--mesh", dir.path("bad.gltf")});
+    EXPECT_EQ(e.exit_code, 2);
+    EXPECT_NE(e.err.find("bufferViews[0].byteOffset"), std::string::npos) << e.err;
+}
+
 TEST(GltfCommands, APresetCanPreviewAGltfMeshRelativeToItsFolder) {
     TempDir dir;
     ASSERT_EQ(run_shadelab({"export", kGold, "-o", dir.path("torus.glb"), "--mesh", "torus"}).exit_code, 0);

@@ -126,17 +126,43 @@ TEST(GeneratedGltf, HugeCountsAndOffsetsAreRefusedByName) {
         } catch (const GltfError& e) {
             EXPECT_LT(std::string(e.what()).size(), 400u);
         }
-        // An offset or a buffer length is refused, or (tinygltf reads a value that is
-        // no unsigned integer, 1e300 or -1, as absent) read as its default: never
-        // beyond the bytes there are.
+        // A view's offset and a buffer's length are refused too: beyond the bytes there
+        // are, or, for 1e300 and -1 (which tinygltf reads as absent), by their field.
         for (const std::string& text : {gltf("3", n, "36"), gltf("3", "0", n)}) {
             try {
-                EXPECT_EQ(parse_gltf_mesh(text, "h.gltf").triangle_count(), 1u) << n;
+                parse_gltf_mesh(text, "h.gltf");
+                ADD_FAILURE() << "accepted " << n;
             } catch (const GltfError& e) {
                 EXPECT_LT(std::string(e.what()).size(), 400u);
             }
         }
     }
+    // Offsets that are no unsigned integer name their field (gltf_offsets.h).
+    for (const std::string n : {"-1", "1e300", "4.5", "4.0", "\"8\"", "null", "18446744073709551616"}) {
+        try {
+            parse_gltf_mesh(gltf("3", n, "36"), "h.gltf");
+            ADD_FAILURE() << "accepted a byteOffset of " << n;
+        } catch (const GltfError& e) {
+            EXPECT_EQ(std::string(e.what()), "h.gltf: bufferViews[0].byteOffset: expected an unsigned integer, got " + n +
+                                                 " (tinygltf would read it as absent, 0)");
+        }
+    }
+    std::string accessor_offset = gltf("3", "0", "36");
+    accessor_offset.replace(accessor_offset.find(R"("componentType")"), 0, R"("byteOffset": -1, )");
+    try {
+        parse_gltf_mesh(accessor_offset, "a.gltf");
+        ADD_FAILURE() << "accepted an accessor's byteOffset of -1";
+    } catch (const GltfError& e) {
+        EXPECT_STREQ(e.what(), "a.gltf: accessors[0].byteOffset: expected an unsigned integer, got -1 (tinygltf would read it as absent, 0)");
+    }
+    std::string stride = gltf("3", "0", "36");
+    stride.replace(stride.find(R"("buffer": 0)"), 0, R"("byteStride": 1e300, )");  // in the view
+    EXPECT_THROW(parse_gltf_mesh(stride, "s.gltf"), GltfError);
+    // Offsets inside other objects (extras, extensions) are not the view's: left alone.
+    std::string extras = gltf("3", "0", "36");
+    extras.replace(extras.find(R"("buffer": 0)"), 0, R"("extras": {"byteOffset": -1}, )");
+    EXPECT_EQ(parse_gltf_mesh(extras, "e.gltf").triangle_count(), 1u);
+
     // Deep extras are refused before tinygltf recurses into them.
     const std::string deep = gltf("3", "0", "36");
     const std::string with_extras = deep.substr(0, deep.size() - 1) + R"(, "extras": )" + nested(100000, "[", "]", "0") + "}";
