@@ -17,26 +17,27 @@ namespace shadelab::cli {
 
 namespace {
 
-// Says the file's colour tag, and warns when it disagrees with the colour space of
-// the preset it carries (docs/model.md, "What the numbers are").
-void report_color_tag(const ImportRequest& options, const Preset& preset) {
+// The file's colour tag as the status line says it ("colour tag sRGB; the preset's
+// color_space is classic"); warns when it disagrees with the colour space of the
+// preset the file carries (docs/model.md, "What the numbers are").
+std::string check_color_tag(const ImportRequest& options, const Preset& preset) {
     const ColorSpace space = preset.scene.value_or(Scene{}).render.color_space;
     ColorTag tag;
     try {
         tag = read_color_tag(options.input);
     } catch (const ImageIoError& e) {
         status(options.verbosity, "import", std::string("warning: ") + e.what());
-        return;
+        return "colour tag unreadable";
     }
     const std::string expected = color_tag_for(options.input, space);
     const std::string shown = tag.name.empty() ? "none" : tag.name;
-    status(options.verbosity, "import", options.input + ": colour tag " + shown + "; the preset's color_space is " +
-                                            std::string(enum_name(space)));
+    const std::string said = "colour tag " + shown + "; the preset's color_space is " + std::string(enum_name(space));
     if (tag.name != expected)
         status(options.verbosity, "import",
                "warning: " + options.input + ": the colour tag (" + shown + ") disagrees with the preset's " +
                    "scene.render.color_space \"" + std::string(enum_name(space)) + "\", which Shadelab tags " + expected +
                    " (docs/model.md, \"What the numbers are\")");
+    return said;
 }
 
 }  // namespace
@@ -67,9 +68,10 @@ int import_image(const ImportRequest& options) {
         return kExitBadInput;
     }
     for (const std::string& w : warnings) status(options.verbosity, "import", "warning: " + w);
-    report_color_tag(options, preset);
+    const std::string tag = check_color_tag(options, preset);
     const std::string canonical = format_preset(preset);
     if (options.output_dir.empty() || options.output_dir == "-") {
+        detail(options.verbosity, "import", options.input + ": " + tag);  // the preset on stdout is the result
         std::fwrite(canonical.data(), 1, canonical.size(), stdout);
         return std::fflush(stdout) == 0 ? kExitOk : kExitFailure;
     }
@@ -83,7 +85,7 @@ int import_image(const ImportRequest& options) {
         std::cerr << "shadelab import: " << e.what() << "\n";
         return kExitFailure;
     }
-    status(options.verbosity, "import", "wrote " + target.string() + ": \"" + preset.name + "\"");
+    status(options.verbosity, "import", "wrote " + target.string() + ": \"" + preset.name + "\" (" + tag + ")");
     return kExitOk;
 }
 

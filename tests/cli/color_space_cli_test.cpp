@@ -83,7 +83,12 @@ TEST(ColorSpaceCli, ImportReportsTheTagAndWarnsWhenItDisagrees) {
         for (const char* ext : {"png", "exr"}) {
             const std::string image = dir.path(std::string(mode) + "." + ext);
             ASSERT_EQ(run_shadelab({"render", file, "--set", std::string("color_space=") + mode, "-o", image}).exit_code, 0);
-            const CommandResult r = run_shadelab({"import", image});
+            // The tag is in the status line of a written preset, and with -v when the preset goes to stdout.
+            const std::string json = dir.path(std::string(mode) + "-" + ext + ".json");
+            const CommandResult written = run_shadelab({"import", image, "-o", json});
+            ASSERT_EQ(written.exit_code, 0) << written.err;
+            EXPECT_NE(written.err.find("wrote " + json + ": \"Tags\" (colour tag "), std::string::npos) << written.err;
+            const CommandResult r = run_shadelab({"import", "-v", image});
             ASSERT_EQ(r.exit_code, 0) << r.err;
             const std::string tag = std::string(ext) == "png" ? "sRGB"
                                     : std::string(mode) == "linear" ? "lin_rec709_scene"
@@ -117,8 +122,10 @@ TEST(ColorSpaceCli, ImportReportsTheTagAndWarnsWhenItDisagrees) {
     r = run_shadelab({"import", dir.path("gamma1.png")});
     EXPECT_EQ(r.exit_code, 0);
     EXPECT_NE(r.err.find("the colour tag (gAMA 1.0) disagrees"), std::string::npos) << r.err;
-    // -q silences it, as every warning.
+    // -q silences it, as every warning; a file whose tag agrees prints nothing beside the preset.
     r = run_shadelab({"import", "-q", dir.path("gamma1.png")});
+    EXPECT_EQ(r.err, "");
+    r = run_shadelab({"import", dir.path("linear.exr")});
     EXPECT_EQ(r.err, "");
 }
 
