@@ -149,10 +149,11 @@ Light read_light(Reader& r, const Json& j, const std::string& path, const std::s
     vec3_member("specular", light.specular);
     vec3_member("ambient", light.ambient);
     vec3_member("spot_direction", light.spot_direction);
-    for (auto [key, out] : {std::pair<const char*, double*>{"spot_cutoff", &light.spot_cutoff},
-                            {"spot_exponent", &light.spot_exponent}})
-        r.optional_field(j, key, [&](const Json& v) {
-            *out = r.number(v, path + "." + key, field("scene.lights[]." + std::string(key)));
+    // A pair, not a structured binding: clang 14 (the fuzz build) lets no lambda capture one.
+    for (const auto& member : {std::pair<const char*, double*>{"spot_cutoff", &light.spot_cutoff},
+                               {"spot_exponent", &light.spot_exponent}})
+        r.optional_field(j, member.first, [&](const Json& v) {
+            *member.second = r.number(v, path + "." + member.first, field("scene.lights[]." + std::string(member.first)));
         });
     r.optional_field(j, "intensity", [&](const Json& v) {
         light.intensity = r.number(v, path + ".intensity", field("scene.lights[].intensity"));
@@ -210,7 +211,7 @@ MeshSpec read_mesh(Reader& r, const Json& m, MeshSpec mesh) {
 RenderSettings read_render(Reader& r, const Json& s, RenderSettings rs) {
     r.expect_object(s, "scene.render", "/scene/render",
                     {"width", "height", "background", "shading", "specular_model", "viewer", "overflow",
-                     "perspective_correct", "attenuation_limit", "two_sided"});
+                     "perspective_correct", "attenuation_limit", "two_sided", "color_space"});
     const Field& width = field("scene.render.width");
     const Field& height = field("scene.render.height");
     r.optional_field(s, "width", [&](const Json& v) { rs.width = r.integer(v, "scene.render.width", width, int(width.min)); });
@@ -239,6 +240,9 @@ RenderSettings read_render(Reader& r, const Json& s, RenderSettings rs) {
         rs.attenuation_limit = r.boolean(v, "scene.render.attenuation_limit");
     });
     r.optional_field(s, "two_sided", [&](const Json& v) { rs.two_sided = r.boolean(v, "scene.render.two_sided"); });
+    r.optional_field(s, "color_space", [&](const Json& v) {
+        rs.color_space = r.enumeration<ColorSpace>(v, "scene.render.color_space", field("scene.render.color_space"));
+    });
     return rs;
 }
 

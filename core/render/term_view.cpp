@@ -1,5 +1,7 @@
 #include "core/render/term_view.h"
 
+#include "core/render/display.h"
+
 #include <algorithm>
 
 namespace shadelab {
@@ -108,7 +110,8 @@ float largest_excess(const Image& radiance) {
 }
 
 void write_term_bytes(const TermImage& term, const std::vector<std::uint8_t>& covered, int width, float scale,
-                      const std::optional<Legend>& legend, int x0, int x1, std::vector<std::uint8_t>& rgb) {
+                      const std::optional<Legend>& legend, int x0, int x1, std::vector<std::uint8_t>& rgb,
+                      ColorSpace space) {
     const std::size_t height = width > 0 ? term.pixels.size() / (std::size_t(width) * term.channels) : 0;
     const bool normal = term.spec.kind == TermKind::normal;
     for (std::size_t y = 0; y < height; ++y)
@@ -117,12 +120,17 @@ void write_term_bytes(const TermImage& term, const std::vector<std::uint8_t>& co
             glm::vec3 display(0.0f);
             if (covered[i]) {
                 const float* p = &term.pixels[i * term.channels];
-                if (term.channels == 1 && legend)
+                if (term.channels == 1 && legend) {
                     display = false_colour(*legend, p[0]);
-                else if (normal)
+                } else if (normal) {
                     display = 0.5f + 0.5f * glm::vec3(p[0], p[1], p[2]);  // docs/editor.md: normals as colours
-                else
-                    display = glm::vec3(p[0], p[1], p[2]) * scale;  // the preview's overflow factor
+                } else {
+                    // A colour term is radiance, shown as the preview shows it: the overflow
+                    // factor, then the colour space's bytes (docs/model.md, "What the numbers are").
+                    display = glm::vec3(p[0], p[1], p[2]) * scale;
+                    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = display_byte(display[c], space);
+                    continue;
+                }
             }
             for (int c = 0; c < 3; ++c) rgb[3 * i + c] = to_display_byte(display[c]);
         }

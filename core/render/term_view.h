@@ -63,12 +63,13 @@ float largest_value(const TermImage& term);
 float largest_excess(const Image& radiance);
 
 // Columns [x0, x1) of a term view's display bytes into `rgb` (3 per pixel, rows of
-// `width`, already sized). Colour terms: to_display_byte(value * scale), where `scale` is
+// `width`, already sized). Colour terms: display_byte(value * scale, space), where `scale` is
 // the combined image's overflow factor (1 for clamp, 1/largest for normalise), so a term
 // is on the preview's scale. Normal: 0.5 + 0.5 N where a surface is. Scalar fields:
 // false_colour(legend) where a surface is. The background is black.
 void write_term_bytes(const TermImage& term, const std::vector<std::uint8_t>& covered, int width, float scale,
-                      const std::optional<Legend>& legend, int x0, int x1, std::vector<std::uint8_t>& rgb);
+                      const std::optional<Legend>& legend, int x0, int x1, std::vector<std::uint8_t>& rgb,
+                      ColorSpace space = ColorSpace::classic);
 // Columns [x0, x1) of the overflow view: false_colour(legend, max(channel) - 1).
 void write_overflow_bytes(const Image& radiance, const Legend& legend, int x0, int x1, std::vector<std::uint8_t>& rgb);
 

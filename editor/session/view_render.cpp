@@ -51,7 +51,8 @@ void render_view(Renderer& renderer, const Mesh& mesh, const RenderRequest& requ
         const int x0 = side == 0 ? 0 : split_x, x1 = side == 0 ? split_x : width;
         if (view.kind == ViewKind::combined) {
             const Image& radiance = renderer.render(model.material, sized, mesh);
-            result.display_scale[side] = write_display_bytes(radiance, sized.render.overflow, x0, x1, result.rgb);
+            result.display_scale[side] = write_display_bytes(radiance, sized.render.overflow, x0, x1, result.rgb,
+                                                             sized.render.color_space);
             if (histogram) histogram->add(radiance, x0, x1);
             continue;
         }
@@ -80,7 +81,7 @@ void render_view(Renderer& renderer, const Mesh& mesh, const RenderRequest& requ
                 write_overflow_bytes(s.radiance, *result.legend, s.x0, s.x1, result.rgb);
             else
                 write_term_bytes(s.terms.terms.front(), s.terms.covered, width, result.display_scale[side], result.legend, s.x0,
-                                 s.x1, result.rgb);
+                                 s.x1, result.rgb, (side == 0 ? request.model : *request.compare).scene.render.color_space);
         }
     }
     result.histogram = std::move(histogram);
