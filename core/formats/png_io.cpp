@@ -164,14 +164,26 @@ void write_png(const std::filesystem::path& path, const PngWriteSpec& spec, cons
     if (!file.close()) throw PngError(std::strerror(errno));
 }
 
-PngPixels read_png(const std::filesystem::path& path) {
-    File file(path, "rb");
+// A PNG opened and its header read: libpng's handles, its error text, and the file
+// they read, kept together since libpng's handlers point into them.
+struct OpenedPng {
+    File file;
     Failure failure;
     ReadHandles handles;
-    open_png(file, handles, failure);
     Header header;
-    if (!read_info(handles.png, handles.info, file.get(), true, header))
-        throw PngError("not a valid PNG file: " + reason(failure, "unreadable header"));
+    // decode: the header as read_png wants the pixels (read_info); false: as stored.
+    OpenedPng(const std::filesystem::path& path, bool decode) : file(path, "rb") {
+        open_png(file, handles, failure);
+        if (!read_info(handles.png, handles.info, file.get(), decode, header))
+            throw PngError("not a valid PNG file: " + reason(failure, "unreadable header"));
+    }
+};
+
+PngPixels read_png(const std::filesystem::path& path) {
+    OpenedPng opened(path, true);
+    const Header& header = opened.header;
+    ReadHandles& handles = opened.handles;
+    Failure& failure = opened.failure;
     std::vector<png_byte> bytes(header.row_bytes * header.height);
     std::vector<png_bytep> rows(header.height);
     for (png_uint_32 y = 0; y < header.height; ++y) rows[y] = bytes.data() + header.row_bytes * y;
@@ -199,13 +211,8 @@ PngPixels read_png(const std::filesystem::path& path) {
 }
 
 PngColorChunks read_png_color_chunks(const std::filesystem::path& path) {
-    File file(path, "rb");
-    Failure failure;
-    ReadHandles handles;
-    open_png(file, handles, failure);
-    Header header;
-    if (!read_info(handles.png, handles.info, file.get(), false, header))
-        throw PngError("not a valid PNG file: " + reason(failure, "unreadable header"));
+    OpenedPng opened(path, false);
+    ReadHandles& handles = opened.handles;
     PngColorChunks chunks;
     chunks.srgb = png_get_valid(handles.png, handles.info, PNG_INFO_sRGB) != 0;
     double file_gamma = 0;
@@ -220,13 +227,8 @@ PngColorChunks read_png_color_chunks(const std::filesystem::path& path) {
 }
 
 std::optional<std::string> read_png_text(const std::filesystem::path& path, const std::string& key) {
-    File file(path, "rb");
-    Failure failure;
-    ReadHandles handles;
-    open_png(file, handles, failure);
-    Header header;
-    if (!read_info(handles.png, handles.info, file.get(), false, header))
-        throw PngError("not a valid PNG file: " + reason(failure, "unreadable header"));
+    OpenedPng opened(path, false);
+    ReadHandles& handles = opened.handles;
     png_textp texts = nullptr;
     const int count = png_get_text(handles.png, handles.info, &texts, nullptr);
     for (int i = 0; i < count; ++i) {
