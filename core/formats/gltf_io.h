@@ -52,7 +52,9 @@ GltfExport export_gltf(const Preset& preset, const GltfExportOptions& options);
 std::vector<std::string> write_gltf(const std::filesystem::path& path, const Preset& preset,
                                     const GltfExportOptions& options);
 
-// One material of a glTF asset, as the preset it imports as.
+// One material of a glTF asset, as the preset it imports as. A material without a
+// Shadelab preset in its extras gets the file's KHR_lights_punctual lights and camera
+// as its preset's scene (docs/gltf.md, "The file's lights and camera"), when the file places a light.
 struct GltfMaterial {
     std::string name;                   // as in the file; may be empty
     bool from_shadelab = false;         // its extras hold a Shadelab preset, read back exactly

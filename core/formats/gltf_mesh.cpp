@@ -267,12 +267,9 @@ void append_primitive(const tinygltf::Model& model, const tinygltf::Primitive& p
 
 }  // namespace
 
-Mesh parse_gltf_mesh(std::string_view bytes, const std::string& source, const fs::path& base_dir,
-                     std::vector<std::string>* warnings_out) {
-    const tinygltf::Model model = load_model(bytes, source, base_dir);
-    std::vector<std::string> warnings;
-    Mesh mesh;
+namespace gltf_detail {
 
+bool visit_nodes(const tinygltf::Model& model, const std::string& source, const NodeVisitor& visit) {
     // Which nodes to start from: the default scene, else the first, else every root node.
     std::vector<int> roots;
     if (!model.scenes.empty()) {
@@ -304,6 +301,23 @@ Mesh parse_gltf_mesh(std::string_view bytes, const std::string& source, const fs
             for (int r = 0; r < 4; ++r)
                 if (!std::isfinite(transform[c][r]))
                     throw GltfError(source, field + ": its transform, with its parents', is not finite (a scale or matrix too large)");
+        visit(index, node, field, transform);
+        for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
+            stack.emplace_back(*child, transform);
+    }
+    return !roots.empty();
+}
+
+}  // namespace gltf_detail
+
+Mesh parse_gltf_mesh(std::string_view bytes, const std::string& source, const fs::path& base_dir,
+                     std::vector<std::string>* warnings_out) {
+    const tinygltf::Model model = load_model(bytes, source, base_dir);
+    std::vector<std::string> warnings;
+    Mesh mesh;
+
+    const bool any_node = visit_nodes(model, source, [&](int, const tinygltf::Node& node, const std::string& field,
+                                                         const glm::dmat4& transform) {
         if (node.mesh >= 0) {
             const tinygltf::Mesh& m = checked_index(model.meshes, node.mesh, "meshes", field + ".mesh", source);
             for (std::size_t p = 0; p < m.primitives.size(); ++p)
@@ -311,10 +325,8 @@ Mesh parse_gltf_mesh(std::string_view bytes, const std::string& source, const fs
                                  item("meshes", static_cast<std::size_t>(node.mesh)) + "." + item("primitives", p), source,
                                  mesh, warnings);
         }
-        for (auto child = node.children.rbegin(); child != node.children.rend(); ++child)
-            stack.emplace_back(*child, transform);
-    }
-    if (roots.empty() && model.nodes.empty())  // meshes but no nodes: show every mesh untransformed
+    });
+    if (!any_node && model.nodes.empty())  // meshes but no nodes: show every mesh untransformed
         for (std::size_t m = 0; m < model.meshes.size(); ++m)
             for (std::size_t p = 0; p < model.meshes[m].primitives.size(); ++p)
                 append_primitive(model, model.meshes[m].primitives[p], glm::dmat4(1.0),

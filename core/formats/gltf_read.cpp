@@ -1,5 +1,6 @@
 // glTF 2.0 materials imported as presets (docs/gltf.md): Shadelab's own back
-// exactly from their extras, any other by the inverse mapping.
+// exactly from their extras, any other by the inverse mapping, with the file's
+// lights and camera (gltf_lights_read.cpp).
 #include "core/formats/gltf_io.h"
 
 #include "core/formats/gltf_tinygltf.h"
@@ -112,6 +113,8 @@ bool factors_match(const PbrFactors& file, const Preset& preset) {
 std::vector<GltfMaterial> parse_gltf_materials(std::string_view bytes, const std::string& source, const fs::path& base_dir) {
     const tinygltf::Model model = load_model(bytes, source, base_dir);
     std::vector<GltfMaterial> materials;
+    // The file's lights and camera, read once, for the materials imported by the inverse mapping.
+    std::optional<std::optional<Scene>> scene;
     for (std::size_t i = 0; i < model.materials.size(); ++i) {
         const tinygltf::Material& m = model.materials[i];
         const std::string field = item("materials", i);
@@ -142,6 +145,17 @@ std::vector<GltfMaterial> parse_gltf_materials(std::string_view bytes, const std
                                  ") by the inverse mapping of docs/gltf.md";
             preset.material = mapped.value;
             preset.material->emission = read_emission(m);
+            if (!scene) {
+                std::vector<std::string> scene_warnings;
+                try {
+                    scene = read_gltf_scene(model, source, scene_warnings);
+                } catch (const GltfError& e) {
+                    scene = std::optional<Scene>();
+                    scene_warnings.push_back(std::string(e.what()) + " (the file's lights are not imported)");
+                }
+                out.warnings.insert(out.warnings.end(), scene_warnings.begin(), scene_warnings.end());
+            }
+            if (*scene) preset.scene = **scene;
             out.preset = preset;
             for (const std::string& w : factor_warnings) out.warnings.push_back(source + ": " + w);
             for (const std::string& w : mapped.warnings) out.warnings.push_back(source + ": " + field + ": " + w);
