@@ -115,6 +115,7 @@ std::vector<GltfMaterial> parse_gltf_materials(std::string_view bytes, const std
     std::vector<GltfMaterial> materials;
     // The file's lights and camera, read once, for the materials imported by the inverse mapping.
     std::optional<std::optional<Scene>> scene;
+    std::vector<std::string> scene_warnings;  // each material with the scene carries them
     for (std::size_t i = 0; i < model.materials.size(); ++i) {
         const tinygltf::Material& m = model.materials[i];
         const std::string field = item("materials", i);
@@ -146,15 +147,14 @@ std::vector<GltfMaterial> parse_gltf_materials(std::string_view bytes, const std
             preset.material = mapped.value;
             preset.material->emission = read_emission(m);
             if (!scene) {
-                std::vector<std::string> scene_warnings;
                 try {
                     scene = read_gltf_scene(model, source, scene_warnings);
                 } catch (const GltfError& e) {
                     scene = std::optional<Scene>();
                     scene_warnings.push_back(std::string(e.what()) + " (the file's lights are not imported)");
                 }
-                out.warnings.insert(out.warnings.end(), scene_warnings.begin(), scene_warnings.end());
             }
+            out.warnings.insert(out.warnings.end(), scene_warnings.begin(), scene_warnings.end());
             if (*scene) preset.scene = **scene;
             out.preset = preset;
             for (const std::string& w : factor_warnings) out.warnings.push_back(source + ": " + w);

@@ -6,6 +6,8 @@
 #include "core/formats/image_io.h"
 #include "core/formats/mtl_io.h"
 
+#include <algorithm>
+
 namespace shadelab {
 
 namespace {
@@ -15,7 +17,10 @@ std::vector<Preset> from_gltf(const std::filesystem::path& path, std::vector<std
     std::vector<GltfMaterial> materials = read_gltf_materials(path);
     for (std::size_t i = 0; i < materials.size(); ++i) {
         GltfMaterial& m = materials[i];
-        if (warnings) warnings->insert(warnings->end(), m.warnings.begin(), m.warnings.end());
+        // The file's lights' warnings come with every material that takes its lights: once here.
+        if (warnings)
+            for (const std::string& w : m.warnings)
+                if (std::find(warnings->begin(), warnings->end(), w) == warnings->end()) warnings->push_back(w);
         if (m.preset) presets.push_back(std::move(*m.preset));
         else if (warnings) warnings->push_back(path.string() + ": materials[" + std::to_string(i) + "]: cannot be imported: " + m.error);
     }

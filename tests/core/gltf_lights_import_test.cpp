@@ -4,18 +4,23 @@
 // preset stripped, whose light strengths come back by the exact inverse of the light units.
 #include "core/formats/gltf_io.h"
 #include "core/formats/light_units.h"
+#include "core/formats/preset_import.h"
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace shadelab {
 namespace {
 
 using Json = nlohmann::json;
+namespace fs = std::filesystem;
 
 void expect_near(const glm::dvec3& a, const glm::dvec3& b) {
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], 1e-12) << i;
@@ -91,7 +96,7 @@ TEST(GltfLightsImport, AnotherToolsLightsOnTransformedNodesMatchTheHandWorkedVal
 
 TEST(GltfLightsImport, WithoutACameraTheTargetIsTheOriginAndExtraLightsAreDroppedWithAWarning) {
     // 65 nodes place one point light of 683 pi 25 cd at (0, 3, 4), 5 from the origin: P = 1 each.
-    Json j = Json::parse(R"({"asset": {"version": "2.0"}, "materials": [{}],
+    Json j = Json::parse(R"({"asset": {"version": "2.0"}, "materials": [{}, {"name": "second"}],
         "extensions": {"KHR_lights_punctual": {"lights": [{"type": "point", "intensity": 0}]}}})");
     j["extensions"]["KHR_lights_punctual"]["lights"][0]["intensity"] = 683.0 * M_PI * 25.0;
     for (int i = 0; i < kMaxLights + 1; ++i)
@@ -102,10 +107,23 @@ TEST(GltfLightsImport, WithoutACameraTheTargetIsTheOriginAndExtraLightsAreDroppe
     EXPECT_EQ(scene.camera, Camera{});
     ASSERT_EQ(scene.lights.size(), static_cast<std::size_t>(kMaxLights));
     for (const Light& l : scene.lights) EXPECT_NEAR(l.intensity, 1.0, 1e-15);
-    bool warned = false;
-    for (const std::string& w : m[0].warnings)
-        warned |= w == "many.gltf: the file places 65 lights; Shadelab keeps the first 64";
-    EXPECT_TRUE(warned);
+    const std::string dropped = "many.gltf: the file places 65 lights; Shadelab keeps the first 64";
+    ASSERT_EQ(m.size(), 2u);
+    for (const GltfMaterial& each : m) {  // each material takes the lights, and says so
+        ASSERT_TRUE(each.preset && each.preset->scene);
+        EXPECT_EQ(each.preset->scene->lights.size(), static_cast<std::size_t>(kMaxLights));
+        EXPECT_EQ(std::count(each.warnings.begin(), each.warnings.end(), dropped), 1);
+    }
+
+    // import_presets (shadelab import, Python's import_file, the editor) says it once.
+    const fs::path file = fs::path(::testing::TempDir()) / "many.gltf";
+    std::ofstream(file) << j.dump();
+    std::vector<std::string> warnings;
+    const std::vector<Preset> presets = import_presets(file, &warnings);
+    ASSERT_EQ(presets.size(), 2u);
+    EXPECT_EQ(presets[1].scene->lights.size(), static_cast<std::size_t>(kMaxLights));
+    EXPECT_EQ(std::count(warnings.begin(), warnings.end(), file.string() + dropped.substr(std::string("many.gltf").size())), 1);
+    fs::remove(file);
 }
 
 TEST(GltfLightsImport, AFileWithoutLightsKeepsNoScene) {
