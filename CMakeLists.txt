@@ -5,6 +5,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The compiler cache, where the machine has it (make installs it): `make test` builds the
+# same sources on every run, and a second checkout builds what the first one did.
+find_program(SHADELAB_CCACHE ccache)
+if(SHADELAB_CCACHE AND NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${SHADELAB_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SHADELAB_CCACHE})
+endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()

@@ -5,9 +5,13 @@
 SHELL := /bin/bash
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 JOBS ?= $(shell nproc)
+# The compiler cache names files relative to the checkout, so that every checkout shares it.
+export CCACHE_BASEDIR := $(CURDIR)
+export CCACHE_NOHASHDIR := 1
 
-# Debian packages building and running need (help2man writes the man pages at build time).
-PACKAGES := build-essential cmake ninja-build pkg-config \
+# Debian packages building and running need (help2man writes the man pages at build time;
+# ccache keeps the objects of earlier builds).
+PACKAGES := build-essential cmake ninja-build pkg-config ccache \
   libglm-dev nlohmann-json3-dev libpng-dev libopenimageio-dev libcli11-dev \
   libtinygltf-dev libtinyobjloader-dev libimgui-dev libglfw3-dev libgl-dev fonts-dejavu-core \
   help2man pybind11-dev python3-dev python3-numpy

@@ -33,18 +33,28 @@ def counter():
 
 
 def test_python_runs_while_a_render_draws(counter):
+    """Holding the GIL, render() would let the counter take at most the
+    interpreter's few switch points around the call. A busy machine may leave the
+    counter's thread without a core for a whole render now and then, so the test
+    looks for one render in a few during which it counted, not for every one."""
     p = shadelab.load("gold")
-    before = counter.value
-    shadelab.render(p, 384, 384, threads=1)
-    # Holding the GIL, render() would let the counter take at most the
-    # interpreter's few switch points around the call.
-    assert counter.value - before > 1000
+
+    def counted_during_a_render():
+        before = counter.value
+        shadelab.render(p, 1024, 1024, threads=1)
+        return counter.value - before
+
+    counts = [counted_during_a_render() for _ in range(10)]
+    assert max(counts) > 1000, counts
 
 
 def test_two_renders_on_two_threads_overlap(counter):
     """One overlap proves the two renders ran at once; holding the GIL they never
     could. A busy machine may run the two threads one after the other now and
-    then, so the test looks for one overlap in a few tries, not in every try."""
+    then, and on two cores the two renders leave the counter a core only when the
+    scheduler shares them out, so each render is long (1024², tens of
+    milliseconds, longer than the scheduler's period) and the test looks for one
+    overlap in a few tries, not in every try."""
     p = shadelab.load("gold")
 
     def attempt():
@@ -54,7 +64,7 @@ def test_two_renders_on_two_threads_overlap(counter):
         def draw(name):
             barrier.wait()
             start = counter.value
-            shadelab.render(p, 384, 384, threads=1)
+            shadelab.render(p, 1024, 1024, threads=1)
             spans[name] = (start, counter.value)
 
         threads = [threading.Thread(target=draw, args=(n,)) for n in "ab"]
