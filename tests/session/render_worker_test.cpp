@@ -35,7 +35,7 @@ TEST(RenderWorker, ABurstOfHundredChangesEndsOnTheLastState) {
     for (int i = 0; i < 100; ++i) {
         m.material.shininess = 1.0 + i * 5.0;
         m.material.kd.r = i / 100.0;
-        worker.submit({m, std::nullopt, 0.5f, false});
+        worker.submit({m, std::nullopt, 0.5f, false, {}, false});
     }
     worker.wait_idle();
     std::optional<RenderResult> result = worker.take();
@@ -58,11 +58,11 @@ TEST(RenderWorker, SubmitAndTakeDoNotWaitForARender) {
     big.scene.mesh.stacks = 1000;
     big.scene.mesh.slices = 1000;
     big.scene.render.width = big.scene.render.height = 2048;
-    worker.submit({big, std::nullopt, 0.5f, false});
+    worker.submit({big, std::nullopt, 0.5f, false, {}, false});
     Model small = small_model();
     for (int i = 0; i < 100; ++i) {
         small.material.shininess = 2.0 + i;
-        worker.submit({small, std::nullopt, 0.5f, true});
+        worker.submit({small, std::nullopt, 0.5f, true, {}, false});
         (void)worker.take();
     }
     // All hundred calls returned while the first request is still being built and rendered.
@@ -84,7 +84,7 @@ TEST(RenderWorker, CoarseComesFirstThenFull) {
         if (auto r = self->take()) coarse_flags.push_back(r->coarse);
     });
     self = &worker;
-    worker.submit({small_model(), std::nullopt, 0.5f, false});
+    worker.submit({small_model(), std::nullopt, 0.5f, false, {}, false});
     worker.wait_idle();
     std::lock_guard lock(m);
     ASSERT_EQ(coarse_flags.size(), 2u);
@@ -128,35 +128,35 @@ TEST(RenderWorker, WithinTheBudgetADragShowsFullImagesOnly) {
     Published published(kFast);
     Model m = small_model();
     // The first image of a size: nothing is known yet, so coarse first.
-    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false, {}, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
     for (int i = 0; i < 3; ++i) {
         m.material.kd.g = 0.2 * i;
-        EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kFull, 64}})) << "drag step " << i;
+        EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true, {}, false}), (Images{{kFull, 64}})) << "drag step " << i;
     }
     // The release: straight to the full image, no coarse one in between.
-    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kFull, 64}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false, {}, false}), (Images{{kFull, 64}}));
 }
 
 TEST(RenderWorker, OverTheBudgetADragShowsCoarseImagesAndTheReleaseTheFullOne) {
     Published published(kSlow);
     Model m = small_model();
-    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false, {}, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
     m.material.kd.g = 0.5;
     // The first full image of a size is tried once more (it paid for the buffers), then coarse.
-    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kFull, 64}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true, {}, false}), (Images{{kFull, 64}}));
     m.material.kd.g = 0.6;
-    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kCoarse, 16}}));
-    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true, {}, false}), (Images{{kCoarse, 16}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, false, {}, false}), (Images{{kCoarse, 16}, {kFull, 64}}));
 }
 
 TEST(RenderWorker, AnotherSizeIsJudgedFromTheLastFullImage) {
     Published published(kFast);
     Model m = small_model();
-    (void)published.run({m, std::nullopt, 0.5f, false});
+    (void)published.run({m, std::nullopt, 0.5f, false, {}, false});
     m.scene.render.width = 80;
     m.scene.render.height = 60;
     // A drag on the resolution: full at once, from the 64 x 48 image's time.
-    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true}), (Images{{kFull, 80}}));
+    EXPECT_EQ(published.run({m, std::nullopt, 0.5f, true, {}, false}), (Images{{kFull, 80}}));
 }
 
 // The rule itself, with made-up render times (milliseconds) and clock.
@@ -232,10 +232,10 @@ TEST(ResolutionRule, ALargerImageIsExpectedToTakeLongerInProportionToItsPixels) 
 TEST(RenderWorker, ADragImageWithinTheBudgetHasTheReferencePixels) {
     RenderWorker worker({}, 0, kFast);
     Model m = small_model();
-    worker.submit({m, std::nullopt, 0.5f, false});
+    worker.submit({m, std::nullopt, 0.5f, false, {}, false});
     worker.wait_idle();
     m.material.ks = {0.9, 0.2, 0.1};
-    worker.submit({m, std::nullopt, 0.5f, true});
+    worker.submit({m, std::nullopt, 0.5f, true, {}, false});
     worker.wait_idle();
     const std::optional<RenderResult> r = worker.take();
     ASSERT_TRUE(r);
@@ -250,7 +250,7 @@ TEST(RenderWorker, ClampedAndNormalisedImagesHaveTheBytesOfShadelabRender) {
         Model m = small_model();
         for (Light& light : m.scene.lights) light.intensity = 3.0;  // radiance well over 1
         m.scene.render.overflow = overflow;
-        worker.submit({m, std::nullopt, 0.5f, false});
+        worker.submit({m, std::nullopt, 0.5f, false, {}, false});
         worker.wait_idle();
         const std::optional<RenderResult> r = worker.take();
         ASSERT_TRUE(r);
@@ -282,7 +282,7 @@ TEST(RenderWorker, ABadRequestIsAnErrorNotACrash) {
     RenderWorker worker;
     Model m = small_model();
     m.scene.mesh.shape = static_cast<MeshShape>(99);
-    worker.submit({m, std::nullopt, 0.5f, false});
+    worker.submit({m, std::nullopt, 0.5f, false, {}, false});
     worker.wait_idle();
     const std::optional<RenderResult> r = worker.take();
     ASSERT_TRUE(r);
