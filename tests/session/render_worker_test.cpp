@@ -265,7 +265,7 @@ TEST(RenderWorker, CompareSplitsTheImage) {
     Model left = small_model(), right = small_model();
     left.material.kd = {1, 0, 0};
     right.material.kd = {0, 0, 1};
-    worker.submit({left, right, 0.5f, false});
+    worker.submit({left, right, 0.5f, false, {}, false});
     worker.wait_idle();
     const std::optional<RenderResult> r = worker.take();
     ASSERT_TRUE(r);
