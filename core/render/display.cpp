@@ -66,6 +66,11 @@ float write_display_bytes(const Image& radiance, Overflow overflow, int x0, int 
     return scaled ? 1.0f / largest : 1.0f;
 }
 
+float overflow_scale(const Image& radiance, Overflow overflow) {
+    const float largest = overflow == Overflow::normalize ? largest_channel(radiance) : 0.0f;
+    return largest > 0.0f ? 1.0f / largest : 1.0f;
+}
+
 DisplayImage render_display(const Model& model, const Mesh& mesh, Renderer& renderer) {
     const Image& radiance = renderer.render(model.material, model.scene, mesh);
     DisplayImage display;

@@ -55,6 +55,10 @@ inline std::uint8_t display_byte(float value, ColorSpace space) {
 float write_display_bytes(const Image& radiance, Overflow overflow, int x0, int x1, std::vector<std::uint8_t>& rgb,
                           ColorSpace space = ColorSpace::classic);
 
+// The overflow factor of `radiance` (DisplayImage::scale, what write_display_bytes
+// returns): 1 / its largest channel value under normalise when that is above 0, else 1.
+float overflow_scale(const Image& radiance, Overflow overflow);
+
 // Renders the model on `mesh` at its render size and turns it into display pixels.
 DisplayImage render_display(const Model& model, const Mesh& mesh, Renderer& renderer);
 

@@ -10,12 +10,6 @@ namespace shadelab::editor {
 
 namespace {
 
-// The overflow factor the preview applies to `radiance` (DisplayImage::scale).
-float overflow_scale(const Image& radiance, Overflow overflow) {
-    const float largest = overflow == Overflow::normalize ? largest_channel(radiance) : 0.0f;
-    return largest > 0.0f ? 1.0f / largest : 1.0f;
-}
-
 Image as_image(const TermImage& term, int width, int height) {
     Image image(width, height);
     for (std::size_t i = 0; i < image.pixels.size(); ++i)
