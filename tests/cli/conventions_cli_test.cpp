@@ -32,6 +32,18 @@ class Conventions : public testing::Test {
 protected:
     void SetUp() override { setenv("XDG_DATA_HOME", dir.path("data").c_str(), 1); }
     void TearDown() override { unsetenv("XDG_DATA_HOME"); }
+    // One command line of each subcommand that takes an input (gold, or an MTL file),
+    // writing into the scratch folder.
+    std::vector<std::vector<std::string>> commands_with_an_input() const {
+        return {
+            {"render", "gold", "-o", dir.path("q.png"), "--size", "8"},
+            {"export", "gold", "-o", dir.path("q.glb")},
+            {"export-mtl", "gold", "-o", dir.path("q.mtl")},
+            {"import", kMtl, "-o", dir.path("lib"), "--force"},
+            {"preset", "show", "gold"},
+            {"preset", "validate", "gold"},
+        };
+    }
     TempDir dir;
 };
 
@@ -152,15 +164,8 @@ TEST_F(Conventions, ResultsOnStdoutStatusOnStderr) {
 }
 
 TEST_F(Conventions, QuietAndVerboseOnEveryCommand) {
-    const std::vector<std::vector<std::string>> commands = {
-        {"render", "gold", "-o", dir.path("q.png"), "--size", "8"},
-        {"export", "gold", "-o", dir.path("q.glb")},
-        {"export-mtl", "gold", "-o", dir.path("q.mtl")},
-        {"import", kMtl, "-o", dir.path("lib"), "--force"},
-        {"preset", "show", "gold"},
-        {"preset", "validate", "gold"},
-        {"preset", "list"},
-    };
+    std::vector<std::vector<std::string>> commands = commands_with_an_input();
+    commands.push_back({"preset", "list"});
     for (const auto& command : commands) {
         std::vector<std::string> quiet = command, verbose = command;
         quiet.push_back("-q");
@@ -185,14 +190,7 @@ TEST_F(Conventions, QuietAndVerboseOnEveryCommand) {
 }
 
 TEST_F(Conventions, QuietAndVerboseBeforeTheSubcommandReachIt) {
-    const std::vector<std::vector<std::string>> commands = {
-        {"render", "gold", "-o", dir.path("q.png"), "--size", "8"},
-        {"export", "gold", "-o", dir.path("q.glb")},
-        {"export-mtl", "gold", "-o", dir.path("q.mtl")},
-        {"import", kMtl, "-o", dir.path("lib"), "--force"},
-        {"preset", "show", "gold"},
-        {"preset", "validate", "gold"},
-    };
+    const std::vector<std::vector<std::string>> commands = commands_with_an_input();
     for (const auto& command : commands) {
         // The plain run: -q and -v change no result, only what goes to standard error.
         const CommandResult plain = run_shadelab(command);
